@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <type_traits>
 
+#include "force_models.hpp"
 #include "lane_math.hpp"
 #include "polynomial_step.hpp"
 #include "rk_step.hpp"
@@ -146,9 +147,10 @@ template <class Step, int NB, class V>
             const V h(block.h[n]);
             const stage_bodies* st = block.stages + n * Step::evaluations;
             static_for<Step::evaluations>([&](auto j) {
-                for (std::size_t t = 0; t < batches; ++t)
-                    Step::template stage<decltype(j)::value, NB>(b[t].r, b[t].v, b[t].a0, h,
-                                                                 st[decltype(j)::value], block.mu_central, s[t]);
+                for (std::size_t t = 0; t < batches; ++t) {
+                    cowell_force<NB, V> force{b[t].a0, st, block.mu_central};
+                    Step::template stage<decltype(j)::value>(b[t].r, b[t].v, h, force, s[t]);
+                }
             });
             for (std::size_t t = 0; t < batches; ++t) {
                 vec3<V> r1 = b[t].r;

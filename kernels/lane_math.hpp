@@ -101,6 +101,12 @@ inline vec3<V> select3(const typename lane_ops<V>::mask& m, const vec3<V>& a, co
     return {L::select(m, a.x, b.x), L::select(m, a.y, b.y), L::select(m, a.z, b.z)};
 }
 
+// The index of a stage within a step, as a type: force models are called with
+// it so that stage-dependent data (body positions, reference orbits) is picked
+// at compile time.
+template <std::size_t J>
+using stage_index = std::integral_constant<std::size_t, J>;
+
 // Calls f(std::integral_constant<std::size_t, I>{}) for I = 0..N-1, unrolled at
 // compile time so that tableau coefficients are constants (zeros vanish).
 template <std::size_t N, class F>

@@ -5,7 +5,7 @@
 // block_runner.hpp).
 #pragma once
 
-#include "gravity.hpp"
+#include "lane_math.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
@@ -22,16 +22,16 @@ struct linear_step {
         vec3<V> an, dr, dv;
     };
 
-    template <std::size_t J, int NB, class V>
-    static void stage(const vec3<V>& r, const vec3<V>& v, const vec3<V>& a0, const V& h,
-                      const stage_bodies& st, double mu, scratch<V>& s) noexcept {
+    template <std::size_t J, class V, class Force>
+    static void stage(const vec3<V>& r, const vec3<V>& v, const V& h, Force& force,
+                      scratch<V>& s) noexcept {
         const V half_h = V(0.5) * h;
         if constexpr (J == 0) {
-            s.an = acceleration<NB>(r, a0, st, mu);
+            s.an = force(stage_index<J>{}, r);
             // h v_n + (h^2/2) a_n, formed before it is added to r_n.
             s.dr = h * fma3(half_h, s.an, v);
         } else {
-            const vec3<V> a_end = acceleration<NB>(r + s.dr, a0, st, mu);
+            const vec3<V> a_end = force(stage_index<J>{}, r + s.dr);
             s.dv = half_h * (s.an + a_end);
             s.dr = h * fma3(V(0.5), s.dv, v);
         }
@@ -58,18 +58,18 @@ struct quadratic_step {
         vec3<V> an, ah, a_end;
     };
 
-    template <std::size_t J, int NB, class V>
-    static void stage(const vec3<V>& r, const vec3<V>& v, const vec3<V>& a0, const V& h,
-                      const stage_bodies& st, double mu, scratch<V>& s) noexcept {
+    template <std::size_t J, class V, class Force>
+    static void stage(const vec3<V>& r, const vec3<V>& v, const V& h, Force& force,
+                      scratch<V>& s) noexcept {
         const V half_h = V(0.5) * h;
         if constexpr (J == 0) {
-            s.an = acceleration<NB>(r, a0, st, mu);
+            s.an = force(stage_index<J>{}, r);
         } else if constexpr (J == 1) {
             const vec3<V> r_half = r + half_h * fma3(V(0.5) * half_h, s.an, v);
-            s.ah = acceleration<NB>(r_half, a0, st, mu);
+            s.ah = force(stage_index<J>{}, r_half);
         } else {
             const vec3<V> r_end = r + h * fma3(half_h, s.ah, v);
-            s.a_end = acceleration<NB>(r_end, a0, st, mu);
+            s.a_end = force(stage_index<J>{}, r_end);
         }
     }
 

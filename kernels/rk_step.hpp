@@ -3,10 +3,11 @@
 //   k_j = h f(t + c_j h, y + sum_{i<j} a_ji k_i),  y_{n+1} = y_n + sum_j b_j k_j.
 //
 // Written as stages (see block_runner.hpp): stage<j> computes k_j from the
-// k_i already in the scratch, finish() forms y_{n+1}.
+// k_i already in the scratch, finish() forms y_{n+1}. force(stage_index<j>, r)
+// is the acceleration at stage j (see force_models.hpp).
 #pragma once
 
-#include "gravity.hpp"
+#include "lane_math.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
@@ -36,19 +37,19 @@ struct rk_step {
         vec3<V> kv[T.stages];
     };
 
-    template <std::size_t J, int NB, class V>
-    static void stage(const vec3<V>& r, const vec3<V>& v, const vec3<V>& a0, const V& h,
-                      const stage_bodies& st, double mu, scratch<V>& s) noexcept {
+    template <std::size_t J, class V, class Force>
+    static void stage(const vec3<V>& r, const vec3<V>& v, const V& h, Force& force,
+                      scratch<V>& s) noexcept {
         if constexpr (J == 0) {
             s.kr[0] = h * v;
-            s.kv[0] = h * acceleration<NB>(r, a0, st, mu);
+            s.kv[0] = h * force(stage_index<J>{}, r);
         } else {
             // The increment sum_i a_ji k_i is formed first and added to y
             // last, so the small increments are not rounded against |y|.
             const vec3<V> sr = weighted_sum<J>(T.a[J], s.kr);
             const vec3<V> sv = weighted_sum<J>(T.a[J], s.kv);
             s.kr[J] = h * (v + sv);
-            s.kv[J] = h * acceleration<NB>(r + sr, a0, st, mu);
+            s.kv[J] = h * force(stage_index<J>{}, r + sr);
         }
     }
 

@@ -7,7 +7,7 @@
 // "drift, then kick k"; finish() is the last drift.
 #pragma once
 
-#include "gravity.hpp"
+#include "lane_math.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
@@ -27,9 +27,9 @@ struct composition_step {
         vec3<V> r, v;  // the state between substeps
     };
 
-    template <std::size_t K, int NB, class V>
-    static void stage(const vec3<V>& r, const vec3<V>& v, const vec3<V>& a0, const V& h,
-                      const stage_bodies& st, double mu, scratch<V>& s) noexcept {
+    template <std::size_t K, class V, class Force>
+    static void stage(const vec3<V>& r, const vec3<V>& v, const V& h, Force& force,
+                      scratch<V>& s) noexcept {
         constexpr double d = drift(K);
         if constexpr (K == 0) {
             s.r = fma3(V(d) * h, v, r);
@@ -37,7 +37,7 @@ struct composition_step {
         } else {
             s.r = fma3(V(d) * h, s.v, s.r);
         }
-        s.v = fma3(V(C.w[K]) * h, acceleration<NB>(s.r, a0, st, mu), s.v);
+        s.v = fma3(V(C.w[K]) * h, force(stage_index<K>{}, s.r), s.v);
     }
 
     template <class V>
