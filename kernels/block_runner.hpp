@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <type_traits>
 
+#include "encke.hpp"
 #include "force_models.hpp"
 #include "lane_math.hpp"
 #include "polynomial_step.hpp"
@@ -32,12 +33,18 @@ constexpr auto step_type_for() {
 template <method_id M>
 using step_for = typename decltype(step_type_for<M>())::type;
 
+// The stage times of method M as fractions of h (static storage: a template
+// argument of the Encke reference).
+template <method_id M>
+inline constexpr auto stage_fractions = schemes::evaluation_fractions<M>();
+
 // The registers of one SIMD batch of lanes while a block runs.
 template <class V>
 struct batch_state {
     vec3<V> r, v, a0;
     typename lane_ops<V>::mask alive;
-    V code;  // 0 = still ok, else the lane_status the lane failed with
+    V code;        // 0 = still ok, else the lane_status the lane failed with
+    V stabilised;  // steps of this block taken stabilised
 };
 
 // The per-lane check of a state: finite (x - x is 0 for every finite x and
@@ -63,20 +70,38 @@ inline void retire_unhealthy(batch_state<V>& b, const lane_health<V>& health) no
     b.alive = b.alive && health.finite && health.outside;
 }
 
-// Loads a batch and checks its input (non-finite state or a0, or inside the
-// central body), so no separate validation pass over the arrays is needed.
-// Returns whether any lane of it is alive.
+// One component of W lanes of a tile, gathered through the tile's lane order.
 template <class V>
-inline bool load_batch(const lane_arrays& la, std::size_t i, const step_block& block,
+inline V gather(const double* p, const std::size_t* lane) noexcept {
+    using L = lane_ops<V>;
+    alignas(64) double g[L::width];
+    for (std::size_t l = 0; l < L::width; ++l) g[l] = p[lane[l]];
+    return L::load(g);
+}
+
+template <class V>
+inline void scatter(double* p, const std::size_t* lane, const V& v) noexcept {
+    using L = lane_ops<V>;
+    alignas(64) double g[L::width];
+    L::store(g, v);
+    for (std::size_t l = 0; l < L::width; ++l) p[lane[l]] = g[l];
+}
+
+// Loads the lanes lane[0..W) into a batch and checks their input (non-finite
+// state or a0, or inside the central body), so no separate validation pass
+// over the arrays is needed. Returns whether any lane of it is alive.
+template <class V>
+inline bool load_batch(const lane_arrays& la, const std::size_t* lane, const step_block& block,
                        batch_state<V>& b) noexcept {
     using L = lane_ops<V>;
     alignas(64) double ok[L::width];
-    for (std::size_t l = 0; l < L::width; ++l) ok[l] = la.status[i + l] == lane_status::ok ? 1.0 : 0.0;
+    for (std::size_t l = 0; l < L::width; ++l) ok[l] = la.status[lane[l]] == lane_status::ok ? 1.0 : 0.0;
     b.alive = L::load(ok) != V(0.0);
-    b.r = load3<V>(la.x, la.y, la.z, i);
-    b.v = load3<V>(la.vx, la.vy, la.vz, i);
-    b.a0 = load3<V>(la.ax0, la.ay0, la.az0, i);
+    b.r = {gather<V>(la.x, lane), gather<V>(la.y, lane), gather<V>(la.z, lane)};
+    b.v = {gather<V>(la.vx, lane), gather<V>(la.vy, lane), gather<V>(la.vz, lane)};
+    b.a0 = {gather<V>(la.ax0, lane), gather<V>(la.ay0, lane), gather<V>(la.az0, lane)};
     b.code = V(0.0);
+    b.stabilised = V(0.0);
     lane_health<V> health = check_state(b.r, b.v, block);
     const V a0_sum = (b.a0.x + b.a0.y) + b.a0.z;
     health.finite = health.finite && (a0_sum - a0_sum) == V(0.0);
@@ -85,16 +110,23 @@ inline bool load_batch(const lane_arrays& la, std::size_t i, const step_block& b
 }
 
 template <class V>
-inline std::size_t store_batch(const lane_arrays& la, std::size_t i, const batch_state<V>& b) noexcept {
+inline std::size_t store_batch(const lane_arrays& la, const std::size_t* lane, const batch_state<V>& b) noexcept {
     using L = lane_ops<V>;
-    store3(la.x, la.y, la.z, i, b.r);
-    store3(la.vx, la.vy, la.vz, i, b.v);
+    scatter(la.x, lane, b.r.x);
+    scatter(la.y, lane, b.r.y);
+    scatter(la.z, lane, b.r.z);
+    scatter(la.vx, lane, b.v.x);
+    scatter(la.vy, lane, b.v.y);
+    scatter(la.vz, lane, b.v.z);
     alignas(64) double code[L::width];
+    alignas(64) double stabilised[L::width];
     L::store(code, b.code);
+    L::store(stabilised, b.stabilised);
     std::size_t failed = 0;
     for (std::size_t l = 0; l < L::width; ++l) {
+        la.stabilised_steps[lane[l]] += stabilised[l];
         if (code[l] != 0.0) {
-            la.status[i + l] = static_cast<lane_status>(static_cast<int>(code[l]));
+            la.status[lane[l]] = static_cast<lane_status>(static_cast<int>(code[l]));
             ++failed;
         }
     }
@@ -112,12 +144,41 @@ inline void accept_step(batch_state<V>& b, const vec3<V>& r1, const vec3<V>& v1,
 }
 
 // Batches per tile: as many as keep the tile's state and stage scratch within
-// ~24 KiB of L1 (between 2 and 16).
+// ~24 KiB of L1 (between 2 and 16). (Stabilised batches also use a second
+// scratch and their reference orbit: they spill to L2, which their Kepler
+// solves hide.)
 template <class Step, class V>
 constexpr std::size_t tile_batches() {
     constexpr std::size_t bytes = sizeof(batch_state<V>) + sizeof(typename Step::template scratch<V>);
     constexpr std::size_t fit = 24576 / bytes;
     return fit < 2 ? 2 : (fit > 16 ? 16 : fit);
+}
+
+// The order in which a tile's lanes fill its batches. With automatic
+// stabilisation the lanes expected to be stabilised (the decision for the
+// block's first step) come first, so that a tile mixing LEO and GEO lanes
+// runs mostly batches of one mode (a batch of both modes computes both).
+// Which slot a lane gets changes none of its arithmetic.
+template <int NB, std::size_t N>
+inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size_t count,
+                             const step_block& block, std::size_t (&lane)[N]) noexcept {
+    if (block.stabilise != stabilise_mode_code::automatic) {
+        for (std::size_t l = 0; l < count; ++l) lane[l] = first + l;
+        return;
+    }
+    // A stable partition: expected-stabilised lanes first, each group in index order.
+    bool expected[N];
+    std::size_t front = 0;
+    for (std::size_t l = 0; l < count; ++l) {
+        const std::size_t i = first + l;
+        const vec3<double> r{la.x[i], la.y[i], la.z[i]}, v{la.vx[i], la.vy[i], la.vz[i]};
+        const vec3<double> a0{la.ax0[i], la.ay0[i], la.az0[i]};
+        expected[l] = stabilised_lanes<NB, double>(r, v, a0, la.status[i] == lane_status::ok, block.h[0],
+                                                   block.stages[0], block);
+        if (expected[l]) lane[front++] = i;
+    }
+    for (std::size_t l = 0; l < count; ++l)
+        if (!expected[l]) lane[front++] = first + l;
 }
 
 // Runs lanes [begin, end) through the block, a tile of batches at a time.
@@ -128,38 +189,76 @@ constexpr std::size_t tile_batches() {
 // floating-point units busy instead of waiting. The tile stays in L1 for all
 // steps of the block. The arithmetic per lane is the same for any tile size,
 // so the tiling changes no result.
+// Per step, each batch's lanes are split by mode (encke.hpp): Cowell lanes
+// integrate r, v; stabilised lanes their deviation from the reference orbit.
+// A batch whose lanes are all of one mode computes only that one.
 // flatten: the stages, the static_for lambdas and the gravity are all inlined
 // into the loops; GCC's inlining limits would otherwise leave calls there.
-template <class Step, int NB, class V>
+template <method_id M, int NB, class V>
 [[gnu::flatten]] std::size_t run_block(const lane_arrays& la, std::size_t begin, std::size_t end,
                                        const step_block& block) noexcept {
-    constexpr std::size_t W = lane_ops<V>::width;
+    using L = lane_ops<V>;
+    using Step = step_for<M>;
+    using mask = typename L::mask;
+    constexpr std::size_t W = L::width;
     constexpr std::size_t T = tile_batches<Step, V>();
+    constexpr std::size_t E = Step::evaluations;
     batch_state<V> b[T];
     typename Step::template scratch<V> s[T];
+    typename Step::template scratch<V> deviation[T];
+    encke_reference<V, E> reference[T];
+    mask stabilised[T];
+    bool any_cowell[T], any_stabilised[T];
+    std::size_t lane[T * W];
+    const vec3<V> zero{V(0.0), V(0.0), V(0.0)};
     std::size_t failed = 0;
     for (std::size_t i = begin; i < end; i += T * W) {
         // (A ternary, not std::min: no inline function shared with baseline code.)
         const std::size_t batches = (end - i) / W < T ? (end - i) / W : T;
+        order_tile_lanes<NB>(la, i, batches * W, block, lane);
         bool any = false;
-        for (std::size_t t = 0; t < batches; ++t) any = load_batch(la, i + t * W, block, b[t]) || any;
+        for (std::size_t t = 0; t < batches; ++t) any = load_batch(la, lane + t * W, block, b[t]) || any;
         for (std::size_t n = 0; any && n < block.n_steps; ++n) {
             const V h(block.h[n]);
-            const stage_bodies* st = block.stages + n * Step::evaluations;
-            static_for<Step::evaluations>([&](auto j) {
+            const stage_bodies* st = block.stages + n * E;
+            for (std::size_t t = 0; t < batches; ++t) {
+                stabilised[t] = stabilised_lanes<NB>(b[t].r, b[t].v, b[t].a0, b[t].alive, h, st[0], block);
+                any_stabilised[t] = L::any(stabilised[t]);
+                any_cowell[t] = L::any(b[t].alive && !stabilised[t]);
+                if (any_stabilised[t])
+                    make_encke_reference<E, stage_fractions<M>>(make_kepler_start(b[t].r, b[t].v, block.mu_central), h,
+                                                       stabilised[t], reference[t], block.mu_central);
+            }
+            static_for<E>([&](auto j) {
+                constexpr std::size_t J = decltype(j)::value;
                 for (std::size_t t = 0; t < batches; ++t) {
-                    cowell_force<NB, V> force{b[t].a0, st, block.mu_central};
-                    Step::template stage<decltype(j)::value>(b[t].r, b[t].v, h, force, s[t]);
+                    if (any_cowell[t]) {
+                        cowell_force<NB, V> force{b[t].a0, st, block.mu_central};
+                        Step::template stage<J>(b[t].r, b[t].v, h, force, s[t]);
+                    }
+                    if (any_stabilised[t]) {
+                        encke_force<NB, V, E, stage_fractions<M>> force{b[t].a0, st, &reference[t]};
+                        Step::template stage<J>(zero, zero, h, force, deviation[t]);
+                    }
                 }
             });
             for (std::size_t t = 0; t < batches; ++t) {
                 vec3<V> r1 = b[t].r;
                 vec3<V> v1 = b[t].v;
-                Step::finish(r1, v1, h, s[t]);
+                if (any_cowell[t]) Step::finish(r1, v1, h, s[t]);
+                if (any_stabilised[t]) {
+                    vec3<V> dr = zero;
+                    vec3<V> dv = zero;
+                    Step::finish(dr, dv, h, deviation[t]);
+                    // Rectification: the new osculating state.
+                    r1 = select3(stabilised[t], reference[t].r_end + dr, r1);
+                    v1 = select3(stabilised[t], reference[t].v_end + dv, v1);
+                }
                 accept_step(b[t], r1, v1, block);
+                b[t].stabilised = L::select(stabilised[t] && b[t].alive, b[t].stabilised + V(1.0), b[t].stabilised);
             }
         }
-        for (std::size_t t = 0; t < batches; ++t) failed += store_batch(la, i + t * W, b[t]);
+        for (std::size_t t = 0; t < batches; ++t) failed += store_batch(la, lane + t * W, b[t]);
     }
     return failed;
 }
@@ -173,9 +272,9 @@ kernel_table make_kernel_table() noexcept {
         constexpr method_id M = decltype(m)::value;
         using Step = step_for<M>;
         static_assert(Step::evaluations == schemes::evaluation_fractions<M>().size());
-        table.run[int(M)][0] = &run_block<Step, 0, V>;
-        table.run[int(M)][1] = &run_block<Step, 1, V>;
-        table.run[int(M)][2] = &run_block<Step, 2, V>;
+        table.run[int(M)][0] = &run_block<M, 0, V>;
+        table.run[int(M)][1] = &run_block<M, 1, V>;
+        table.run[int(M)][2] = &run_block<M, 2, V>;
     });
     return table;
 }

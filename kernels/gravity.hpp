@@ -8,15 +8,12 @@
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
-// NB = number of third bodies (0, 1 or 2), a compile-time constant so that the
-// two-body kernel carries no third-body code at all.
+// Everything but the central body's point mass: a0 plus each third body's
+// tidal term. NB = number of third bodies (0, 1 or 2), a compile-time constant
+// so that the two-body kernel carries no third-body code at all.
 template <int NB, class V>
-inline vec3<V> acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st,
-                            double mu_central) noexcept {
+inline vec3<V> perturbing_acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st) noexcept {
     using L = lane_ops<V>;
-    // The small terms are summed first (a0 plus each body's tidal difference),
-    // then added to the dominant central term, so they are not rounded away
-    // one by one against ~9 m/s^2.
     vec3<V> small = a0;
     static_for<NB>([&](auto b_index) {
         constexpr std::size_t b = decltype(b_index)::value;
@@ -30,6 +27,17 @@ inline vec3<V> acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bod
                             L::fma(k, d.z, V(-st.indirect[b][2]))};
         small = small + tidal;
     });
+    return small;
+}
+
+// The small terms are summed first (a0 plus each body's tidal difference),
+// then added to the dominant central term, so they are not rounded away one by
+// one against ~9 m/s^2.
+template <int NB, class V>
+inline vec3<V> acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st,
+                            double mu_central) noexcept {
+    using L = lane_ops<V>;
+    const vec3<V> small = perturbing_acceleration<NB>(r, a0, st);
     const V r2 = norm2(r);
     const V k = V(-mu_central) / (r2 * L::sqrt(r2));
     return fma3(k, r, small);

@@ -31,8 +31,12 @@ struct lane_arrays {
     const double* ax0;
     const double* ay0;
     const double* az0;
+    double* stabilised_steps;  // steps taken in stabilised (Encke) mode, counted up
     lane_status* status;
 };
+
+// propagator_options' stabilisation mode, as plain data.
+enum class stabilise_mode_code : int { off = 0, automatic = 1, always = 2 };
 
 // A run of steps whose stage data is known in advance: a tile keeps its lanes
 // in registers for all of them.
@@ -42,6 +46,8 @@ struct step_block {
     std::size_t n_steps;
     double mu_central;           // m^3/s^2
     double impact_radius_sq;     // m^2: a lane closer than this has hit the body
+    stabilise_mode_code stabilise;
+    double stabilise_threshold;  // fraction of an orbit per step beyond which a lane is stabilised
 };
 
 // Advances lanes [begin, end) (multiples of the batch width) through the block.

@@ -33,6 +33,10 @@ struct lane_ops<double> {
     static double sqrt(double a) noexcept { return std::sqrt(a); }
     static double select(bool m, double a, double b) noexcept { return m ? a : b; }
     static bool any(bool m) noexcept { return m; }
+    static bool all(bool m) noexcept { return m; }
+    static double abs(double a) noexcept { return std::fabs(a); }
+    static double max(double a, double b) noexcept { return a > b ? a : b; }
+    static double nearbyint(double a) noexcept { return std::nearbyint(a); }
 };
 
 template <class A>
@@ -52,6 +56,12 @@ struct lane_ops<xsimd::batch<double, A>> {
     static V sqrt(const V& a) noexcept { return xsimd::sqrt(a); }
     static V select(const mask& m, const V& a, const V& b) noexcept { return xsimd::select(m, a, b); }
     static bool any(const mask& m) noexcept { return xsimd::any(m); }
+    static bool all(const mask& m) noexcept { return xsimd::all(m); }
+    static V abs(const V& a) noexcept { return xsimd::abs(a); }
+    // a > b ? a : b per lane, written out so NaN handling is the same on every ISA.
+    static V max(const V& a, const V& b) noexcept { return xsimd::select(a > b, a, b); }
+    // Round to nearest, ties to even (the default rounding mode, as std::nearbyint).
+    static V nearbyint(const V& a) noexcept { return xsimd::nearbyint(a); }
 };
 
 template <class V>
@@ -78,6 +88,10 @@ inline vec3<V> operator+(const vec3<V>& a, const vec3<V>& b) noexcept {
     return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
 template <class V>
+inline vec3<V> operator-(const vec3<V>& a, const vec3<V>& b) noexcept {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class V>
 inline vec3<V> operator*(const V& s, const vec3<V>& a) noexcept {
     return {s * a.x, s * a.y, s * a.z};
 }
@@ -90,9 +104,14 @@ inline vec3<V> fma3(const V& s, const vec3<V>& a, const vec3<V>& b) noexcept {
 }
 
 template <class V>
-inline V norm2(const vec3<V>& a) noexcept {
+inline V dot(const vec3<V>& a, const vec3<V>& b) noexcept {
     using L = lane_ops<V>;
-    return L::fma(a.x, a.x, L::fma(a.y, a.y, a.z * a.z));
+    return L::fma(a.x, b.x, L::fma(a.y, b.y, a.z * b.z));
+}
+
+template <class V>
+inline V norm2(const vec3<V>& a) noexcept {
+    return dot(a, a);
 }
 
 template <class V>

@@ -88,6 +88,27 @@ void check_time_span(const force_model& forces, double t_first, double t_last, c
 
 }  // namespace
 
+// The kernels read the mode as plain data: the two enums must agree.
+static_assert(int(stabilise_mode::off) == int(kernels::stabilise_mode_code::off) &&
+              int(stabilise_mode::automatic) == int(kernels::stabilise_mode_code::automatic) &&
+              int(stabilise_mode::always) == int(kernels::stabilise_mode_code::always));
+
+stabilise_mode parse_stabilise_mode(const std::string& text, const std::string& origin) {
+    if (text == "off") return stabilise_mode::off;
+    if (text == "auto") return stabilise_mode::automatic;
+    if (text == "always") return stabilise_mode::always;
+    throw input_error(origin + ": unknown stabilisation mode '" + text + "' (expected off, auto or always)");
+}
+
+const char* stabilise_mode_name(stabilise_mode mode) noexcept {
+    switch (mode) {
+        case stabilise_mode::off: return "off";
+        case stabilise_mode::automatic: return "auto";
+        case stabilise_mode::always: return "always";
+    }
+    return "?";
+}
+
 struct propagator::impl {
     propagator_options options;
     isa chosen_isa;
@@ -111,6 +132,11 @@ propagator::propagator(const propagator_options& options) : m_impl(std::make_uni
     if (static_cast<int>(options.method) < 0 || static_cast<int>(options.method) >= method_count)
         throw input_error("propagator_options.method: not a method of the registry");
     p.table = &detail::kernels_for(p.chosen_isa);
+    if (!(options.stabilise_threshold > 0.0) || !std::isfinite(options.stabilise_threshold))
+        throw input_error("propagator_options.stabilise_threshold = " + number_text(options.stabilise_threshold) +
+                          ": must be finite and > 0 (a fraction of an orbit per step)");
+    if (static_cast<int>(options.stabilise) < 0 || static_cast<int>(options.stabilise) > 2)
+        throw input_error("propagator_options.stabilise: not a stabilisation mode");
     p.fractions = detail::evaluation_times(options.method);
     if (options.threads > max_threads)
         throw input_error("propagator_options.threads = " + std::to_string(options.threads) +
@@ -144,7 +170,8 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
                                state.data(component::z),   state.data(component::vx),
                                state.data(component::vy),  state.data(component::vz),
                                state.data(component::ax0), state.data(component::ay0),
-                               state.data(component::az0), state.status_data()};
+                               state.data(component::az0), state.data(component::stabilised_steps),
+                               state.status_data()};
     const std::size_t padded = state.padded_size();
     const std::size_t tiles = (padded + tile_lanes - 1) / tile_lanes;
 
@@ -163,8 +190,13 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
             for (std::size_t e = 0; e < evals; ++e)
                 stages[k * evals + e] = bodies_at(options.forces, *ephemeris, t + fractions[e] * h[k]);
         }
-        const kernels::step_block block{stages.data(), h.data(), n, constants::mu_earth,
-                                        constants::earth_mean_radius * constants::earth_mean_radius};
+        const kernels::step_block block{stages.data(),
+                                        h.data(),
+                                        n,
+                                        constants::mu_earth,
+                                        constants::earth_mean_radius * constants::earth_mean_radius,
+                                        static_cast<kernels::stabilise_mode_code>(options.stabilise),
+                                        options.stabilise_threshold};
         auto run_tiles = [&](const tbb::blocked_range<std::size_t>& range) {
             std::size_t local = 0;
             for (std::size_t tile = range.begin(); tile != range.end(); ++tile) {

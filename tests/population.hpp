@@ -60,6 +60,9 @@ inline two_body_case two_body(const kepler_elements& el, method_id m) {
     c.options.method = m;
     c.options.forces.moon = c.options.forces.sun = false;
     c.options.threads = 1;
+    // These cases test the integrators themselves (Cowell): stabilisation
+    // would replace the two-body motion by the analytic orbit.
+    c.options.stabilise = stabilise_mode::off;
     return c;
 }
 

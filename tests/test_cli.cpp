@@ -113,7 +113,7 @@ std::string population_csv(const swarm_state& state, const std::vector<std::size
     std::string text = "id,x,y,z,vx,vy,vz,ax0,ay0,az0\n";
     for (const std::size_t lane : order) {
         text += "obj-" + std::to_string(lane);
-        for (int c = 0; c < component_count; ++c) {
+        for (int c = 0; c <= static_cast<int>(component::az0); ++c) {
             text += ',';
             text += number(state.data(static_cast<component>(c))[lane]);
         }
@@ -399,7 +399,7 @@ TEST_CASE("cli: the summary and objects that fail during the run", "[cli]") {
 
     const std::vector<std::string> rows = lines_of(read_text(dir / "out.csv"));
     REQUIRE(rows.size() == 3);
-    CHECK(rows[0] == "id,x,y,z,vx,vy,vz,status");
+    CHECK(rows[0] == "id,x,y,z,vx,vy,vz,stabilised_steps,status");
     CHECK(rows[1].starts_with("sat-1,"));
     CHECK(rows[1].ends_with(",ok"));
     CHECK(rows[2].starts_with("faller,"));

@@ -286,7 +286,7 @@ TEST_CASE("the CLI agrees with an independent reference implementation for every
             const fs::path output = dir / ("out-" + name + "-" + isa_text + ".csv");
             const int code = run_cli(dir, {"propagate", "--input", input.string(), "--output", output.string(),
                                            "--method", name, "--step", number(h), "--duration", number(duration),
-                                           "--bodies", "earth", "--isa", isa_text});
+                                           "--bodies", "earth", "--isa", isa_text, "--stabilise", "off"});
             INFO("method " << name << ", step " << h << " s, isa " << isa_text
                            << "; CLI stderr: " << read_text(dir / "cli.stderr"));
             REQUIRE(code == 0);

@@ -129,6 +129,7 @@ double worst_difference(method_id m, const reference& ref) {
         propagator_options options;
         options.method = m;
         options.threads = 1;
+        options.stabilise = stabilise_mode::off;  // the Cowell stage times are under test
         propagator(options).propagate(state, 0.0, duration_s, step_s);
         vec r = c.r, v = c.v;
         const auto whole = std::size_t(std::floor(duration_s / step_s));

@@ -21,7 +21,9 @@ enum class lane_status : std::uint8_t {
 SWARMPROP_API const char* lane_status_name(lane_status s) noexcept;
 
 // The per-lane arrays. `a0` is the constant extra acceleration of SPEC section 1.
-enum class component : int { x, y, z, vx, vy, vz, ax0, ay0, az0 };
-inline constexpr int component_count = 9;
+// `stabilised_steps` counts the steps a lane took in stabilised (Encke) mode;
+// the propagator adds to it (a double: exact up to 2^53, the step limit).
+enum class component : int { x, y, z, vx, vy, vz, ax0, ay0, az0, stabilised_steps };
+inline constexpr int component_count = 10;
 
 }  // namespace swarmprop

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "swarmprop/export.hpp"
 #include "swarmprop/force_model.hpp"
@@ -13,6 +14,18 @@
 #include "swarmprop/state.hpp"
 
 namespace swarmprop {
+
+// Orbit stabilisation (Encke's method, SPEC section 6), decided per lane and step.
+enum class stabilise_mode {
+    off,        // Cowell: every lane integrates r and v
+    automatic,  // a lane is stabilised when the step covers more than the threshold of its orbit
+                // and the central body dominates its acceleration
+    always,     // every lane is stabilised at every step
+};
+
+// "off", "auto", "always"; throws input_error naming `origin` otherwise.
+SWARMPROP_API stabilise_mode parse_stabilise_mode(const std::string& text, const std::string& origin);
+SWARMPROP_API const char* stabilise_mode_name(stabilise_mode mode) noexcept;
 
 struct propagator_options {
     method_id method = method_id::rk4;
@@ -23,6 +36,10 @@ struct propagator_options {
     unsigned threads = 0;
     // Lanes per TBB task (rounded up to the padding); results never depend on it.
     std::size_t tile_lanes = 1024;
+    stabilise_mode stabilise = stabilise_mode::automatic;
+    // Fraction of an orbit (of 2 pi of mean anomaly) per step beyond which
+    // automatic mode stabilises a lane; > 0 and finite.
+    double stabilise_threshold = 1e-3;
 };
 
 struct propagation_summary {

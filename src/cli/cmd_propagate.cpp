@@ -26,7 +26,7 @@ namespace {
 
 constexpr option_spec propagate_options[] = {
     {"input", "IN.csv", "objects: columns id,x,y,z,vx,vy,vz [ax0,ay0,az0] in m, m/s, m/s^2", true},
-    {"output", "OUT.csv", "final states (id,x,y,z,vx,vy,vz,status); replaced atomically", true},
+    {"output", "OUT.csv", "final states (id,x,y,z,vx,vy,vz,stabilised_steps,status); replaced atomically", true},
     {"method", "NAME", "integration method; `swarmprop methods` lists them", true},
     {"step", "SECONDS", "step length, > 0", true},
     {"duration", "SECONDS", "time to propagate, > 0; a remainder shortens the last step", true},
@@ -34,6 +34,8 @@ constexpr option_spec propagate_options[] = {
     {"epoch", "ISO-8601", "TT epoch of the input states, e.g. 2024-03-01T00:00:00 (default J2000.0)"},
     {"threads", "N", "worker threads, 1 .. 4096 (default: all cores)"},
     {"isa", "NAME", "kernel instruction set; `swarmprop isas` lists them (default: the best)"},
+    {"stabilise", "MODE", "orbit stabilisation (Encke): auto, off or always (default auto)"},
+    {"stabilise-threshold", "X", "auto: stabilise when a step covers more than X of an orbit (default 1e-3)"},
 };
 
 constexpr std::string_view default_epoch_text = "2000-01-01T12:00:00 TT (J2000.0)";
@@ -107,6 +109,12 @@ propagate_request parse_request(const parsed_options& options) {
         require_isa(*which, "--isa");
         request.options.kernel_isa = *which;
     }
+    if (const auto mode = options.value("stabilise")) {
+        request.options.stabilise = parse_stabilise_mode(*mode, "--stabilise");
+    }
+    if (const auto threshold = options.value("stabilise-threshold")) {
+        request.options.stabilise_threshold = positive_number(*threshold, "stabilise-threshold");
+    }
     check_output_path(request.output, "output");
     return request;
 }
@@ -148,6 +156,20 @@ void print_summary(const propagate_request& request, const object_table& table, 
     summary_line("threads", threads_text(request.options.threads, engine.thread_count()));
     summary_line("steps", std::to_string(summary.steps) + " (step " + format("%.17g", request.step) +
                               " s, duration " + format("%.17g", request.duration) + " s)");
+    std::string stabilisation = stabilise_mode_name(request.options.stabilise);
+    if (request.options.stabilise == stabilise_mode::automatic)
+        stabilisation += " (threshold " + format("%.6g", request.options.stabilise_threshold) + " of an orbit)";
+    summary_line("stabilisation", stabilisation);
+    const auto counts = table.state.values(component::stabilised_steps);
+    std::size_t stabilised_objects = 0;
+    double stabilised_steps = 0.0;
+    for (const double c : counts) {
+        stabilised_objects += c > 0.0;
+        stabilised_steps += c;
+    }
+    summary_line("stabilised", std::to_string(stabilised_objects) + " objects, " +
+                                   format("%.4g", object_steps > 0.0 ? 100.0 * stabilised_steps / object_steps : 0.0) +
+                                   "% of object-steps");
     summary_line("wall time", format("%.3f", wall_seconds) + " s");
     summary_line("object-steps/s", wall_seconds > 0.0 ? format("%.4g", object_steps / wall_seconds) : "-");
 
@@ -181,7 +203,8 @@ int run_propagate(arguments args) {
     const parsed_options options = parse_options(args, propagate_options);
     if (options.help_requested()) {
         std::fputs(format_help("swarmprop propagate --input IN.csv --output OUT.csv --method NAME --step S "
-                               "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]",
+                               "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
+                               "       [--stabilise auto|off|always] [--stabilise-threshold X]",
                                "Propagates every object of IN.csv from the epoch over D seconds in steps of S\n"
                                "seconds and writes the final states to OUT.csv in input order. Objects that fail\n"
                                "(impact, non-finite state) are frozen at their last good state and written with\n"

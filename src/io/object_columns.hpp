@@ -32,9 +32,11 @@ inline constexpr std::array<numeric_column, 9> numeric_object_columns{{
     {"az0", false, 0.0, component::az0},
 }};
 
-// The columns write_objects_csv puts before any extra ones, in order.
+// The columns write_objects_csv puts before any extra ones, in order. After
+// the extra ones come stabilised_steps (steps taken in Encke mode) and status.
 inline constexpr std::array<std::string_view, 7> written_state_columns{
     "id", "x", "y", "z", "vx", "vy", "vz"};
+inline constexpr std::string_view stabilised_steps_column_name = "stabilised_steps";
 inline constexpr std::string_view status_column_name = "status";
 
 }  // namespace swarmprop::detail

@@ -1,4 +1,6 @@
 // write_objects_csv / format_objects_csv: the CSV object writer.
+#include <charconv>
+#include <cstdint>
 #include <string>
 #include <unordered_set>
 
@@ -28,6 +30,7 @@ void check_arguments(std::span<const std::string> ids, const swarm_state& state,
     std::unordered_set<std::string> names;
     for (const std::string_view name : detail::written_state_columns) names.emplace(name);
     names.emplace(detail::status_column_name);
+    names.emplace(detail::stabilised_steps_column_name);
     for (const named_column& column : extra_columns) {
         if (column.name.empty()) throw input_error("write_objects_csv: an extra column has no name");
         if (!names.insert(column.name).second) {
@@ -49,6 +52,13 @@ void check_arguments(std::span<const std::string> ids, const swarm_state& state,
     }
 }
 
+// A step count (held as a double, exact below 2^53) as an integer.
+void append_count(std::string& buffer, double count) {
+    char text[24];
+    const auto end = std::to_chars(text, text + sizeof text, static_cast<std::uint64_t>(count)).ptr;
+    buffer.append(text, end);
+}
+
 // Produces the text in pieces; `sink(std::string_view)` receives each piece.
 template <class Sink>
 void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state,
@@ -64,6 +74,8 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
         detail::append_field(buffer, column.name);
     }
     buffer.push_back(',');
+    buffer.append(detail::stabilised_steps_column_name);
+    buffer.push_back(',');
     buffer.append(detail::status_column_name);
     buffer.push_back('\n');
 
@@ -77,6 +89,8 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
             buffer.push_back(',');
             detail::append_double(buffer, column.values[lane]);
         }
+        buffer.push_back(',');
+        append_count(buffer, state.data(component::stabilised_steps)[lane]);
         buffer.push_back(',');
         buffer.append(lane_status_name(state.status(lane)));
         buffer.push_back('\n');

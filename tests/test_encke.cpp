@@ -1,0 +1,229 @@
+// Orbit stabilisation (Encke's method, kernels/encke.hpp): two-body exactness
+// at any step, accuracy with Moon and Sun against a fine Cowell reference,
+// per-lane mode decisions, lane independence and ISA agreement.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "population.hpp"
+#include "swarmprop/constants.hpp"
+#include "swarmprop/errors.hpp"
+#include "swarmprop/isa.hpp"
+#include "swarmprop/kepler.hpp"
+#include "swarmprop/propagator.hpp"
+
+using namespace swarmprop;
+
+namespace {
+
+constexpr double day = 86400.0;
+constexpr double pi = std::numbers::pi;
+
+struct named_orbit {
+    const char* name;
+    cartesian_state state;
+};
+
+// LEO, Molniya (e = 0.74), GEO and a hyperbolic fly-by that passes perigee
+// (8,000 km, v_inf ~ 3.3 km/s) during the day.
+std::vector<named_orbit> test_orbits() {
+    const double mu = constants::mu_earth;
+    std::vector<named_orbit> orbits = {
+        {"LEO", to_cartesian({6878e3, 0.001, 0.9, 0.3, 0.5, 0.1}, mu)},
+        {"Molniya", to_cartesian({26600e3, 0.74, 63.4 * pi / 180, 1.0, 270.0 * pi / 180, 0.2}, mu)},
+        {"GEO", to_cartesian({42164e3, 0.0, 0.0, 0.0, 0.0, 1.0}, mu)},
+        // a = -mu / v_inf^2 = -36,600 km; e = 1 + rp / |a|; starts 2 h before perigee.
+        {"hyperbolic fly-by", cartesian_state{}},
+    };
+    const double a = -36600e3;
+    const double e = 1.0 + 8000e3 / 36600e3;
+    const cartesian_state at_perigee = to_cartesian({a, e, 0.5, 2.0, 1.0, 0.0}, mu);
+    orbits[3].state = kepler_propagate(at_perigee, mu, -7200.0);
+    return orbits;
+}
+
+swarm_state one_lane(const cartesian_state& s) {
+    swarm_state state(1);
+    state.set_lane(0, s.r, s.v);
+    return state;
+}
+
+double position_error(const swarm_state& state, std::size_t lane, const Eigen::Vector3d& r) {
+    return (state.position(lane) - r).norm();
+}
+
+propagator_options two_body_options(method_id m, stabilise_mode mode) {
+    propagator_options o;
+    o.method = m;
+    o.forces.moon = o.forces.sun = false;
+    o.threads = 1;
+    o.stabilise = mode;
+    return o;
+}
+
+}  // namespace
+
+TEST_CASE("stabilised two-body steps of any length give the Kepler result", "[encke]") {
+    const double steps[] = {5.0, 60.0, 600.0, 3600.0, 21600.0, day};
+    const method_id methods[] = {method_id::rk4, method_id::rk8, method_id::ls, method_id::q, method_id::sy4};
+    for (const named_orbit& orbit : test_orbits()) {
+        const cartesian_state exact = kepler_propagate(orbit.state, constants::mu_earth, day);
+        for (const method_id m : methods) {
+            for (const double h : steps) {
+                swarm_state state = one_lane(orbit.state);
+                propagator(two_body_options(m, stabilise_mode::always)).propagate(state, 0.0, day, h);
+                const double err = position_error(state, 0, exact.r);
+                INFO(orbit.name << ", " << method(m).name << ", step " << h << " s: " << err << " m");
+                REQUIRE(state.status(0) == lane_status::ok);
+                CHECK(state.data(component::stabilised_steps)[0] == std::ceil(day / h));
+                // "a few millimetres": the chained Kepler solves add ~1e-16
+                // relative per step.
+                CHECK(err < 3e-3);
+            }
+        }
+    }
+}
+
+TEST_CASE("automatic stabilisation switches per lane: LEO stabilised, GEO Cowell at 60 s", "[encke]") {
+    const double mu = constants::mu_earth;
+    // Alternating LEO and GEO lanes, so every SIMD batch holds both kinds.
+    const std::size_t n = 40;
+    swarm_state state(n);
+    std::vector<bool> is_leo(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        is_leo[i] = i % 2 == 0;
+        const kepler_elements el = is_leo[i] ? kepler_elements{6778e3 + 1e3 * double(i), 0.002, 0.9, 0.1 * double(i), 0.3, 0.2}
+                                             : kepler_elements{42164e3, 0.0002, 0.05, 0.1 * double(i), 0.0, 0.3};
+        const cartesian_state c = to_cartesian(el, mu);
+        state.set_lane(i, c.r, c.v);
+    }
+    const swarm_state initial = state;
+    propagator_options options;
+    options.method = method_id::rk4;
+    options.threads = 1;
+    set_epoch_iso(options.forces, "2024-03-01T00:00:00");
+    const propagator engine(options);
+    const double h = 60.0;
+    const propagation_summary summary = engine.propagate(state, 0.0, day, h);
+    // LEO: 60 s is ~1% of an orbit (> 1e-3); GEO: 60 s is 7e-4 of an orbit.
+    for (std::size_t i = 0; i < n; ++i) {
+        INFO("lane " << i << (is_leo[i] ? " (LEO)" : " (GEO)"));
+        CHECK(state.data(component::stabilised_steps)[i] == (is_leo[i] ? double(summary.steps) : 0.0));
+    }
+    SECTION("each lane's result is the one it gets alone") {
+        for (std::size_t i = 0; i < n; ++i) {
+            swarm_state alone(1);
+            alone.set_lane(0, initial.position(i), initial.velocity(i));
+            engine.propagate(alone, 0.0, day, h);
+            INFO("lane " << i);
+            CHECK(alone.position(0) == state.position(i));
+            CHECK(alone.velocity(0) == state.velocity(i));
+            CHECK(alone.data(component::stabilised_steps)[0] == state.data(component::stabilised_steps)[i]);
+        }
+    }
+    SECTION("a threshold above the LEO step fraction keeps everything Cowell") {
+        propagator_options high = options;
+        high.stabilise_threshold = 0.05;
+        swarm_state again = initial;
+        propagator(high).propagate(again, 0.0, 600.0, h);
+        for (std::size_t i = 0; i < n; ++i) CHECK(again.data(component::stabilised_steps)[i] == 0.0);
+    }
+}
+
+// With Moon and Sun: the stabilised result after one day against RK8 at 5 s
+// (Cowell), and against Orbiter's stabilised step (pure Kepler, perturbations
+// dropped), which is what the same day of Kepler steps gives.
+TEST_CASE("stabilised steps with Moon and Sun stay close to a fine Cowell reference", "[encke]") {
+    const double mu = constants::mu_earth;
+    const cartesian_state leo = to_cartesian({6878e3, 0.001, 0.9, 0.3, 0.5, 0.1}, mu);
+    propagator_options base;
+    base.threads = 1;
+    set_epoch_iso(base.forces, "2024-03-01T00:00:00");
+
+    propagator_options reference_options = base;
+    reference_options.method = method_id::rk8;
+    reference_options.stabilise = stabilise_mode::off;
+    swarm_state reference = one_lane(leo);
+    propagator(reference_options).propagate(reference, 0.0, day, 5.0);
+    const Eigen::Vector3d r_ref = reference.position(0);
+    const double kepler_only_error = (kepler_propagate(leo, mu, day).r - r_ref).norm();
+    INFO("Kepler-only (perturbations dropped) after one day: " << kepler_only_error << " m");
+    REQUIRE(kepler_only_error > 1.0);  // the lunisolar effect is real (~6 m)
+
+    // Where the 20x holds (bench/study_encke_accuracy.cpp prints every method
+    // and step): the integration error of the deviation is still the method's,
+    // (n h)^p of the perturbation's effect, and the tidal terms' own effect
+    // largely averages out over an orbit while that error accumulates along
+    // track. RK6 and RK8 keep 20x over 60-600 s, RK4 and Q up to 300 s, SY4
+    // at 60 s; L/d (second order) nowhere in this range.
+    struct claim {
+        method_id m;
+        double longest_step;
+    };
+    const claim claims[] = {{method_id::rk8, 600.0}, {method_id::rk4, 300.0}, {method_id::q, 300.0},
+                            {method_id::sy4, 60.0}, {method_id::rk6, 600.0}};
+    for (const claim& c : claims) {
+        for (const double h : {60.0, 120.0, 300.0, 600.0}) {
+            if (h > c.longest_step) continue;
+            propagator_options o = base;
+            o.method = c.m;
+            o.stabilise = stabilise_mode::automatic;
+            swarm_state state = one_lane(leo);
+            propagator(o).propagate(state, 0.0, day, h);
+            const double err = position_error(state, 0, r_ref);
+            INFO(method(c.m).name << " at " << h << " s: " << err << " m");
+            CHECK(state.data(component::stabilised_steps)[0] == std::ceil(day / h));
+            CHECK(err * 20.0 < kepler_only_error);
+        }
+    }
+}
+
+TEST_CASE("the stabilised path gives the same bits on every fused ISA", "[encke][isa]") {
+    swarm_state population = test::mixed_population(203, 11);
+    propagator_options o;
+    o.method = method_id::rk6;
+    o.threads = 1;
+    o.stabilise = stabilise_mode::always;
+    std::vector<swarm_state> results;
+    std::vector<isa> fused;
+    for (const isa which : supported_isas()) {
+        if (which == isa::sse2) continue;  // rounds its multiply-adds twice
+        o.kernel_isa = which;
+        swarm_state s = population;
+        propagator(o).propagate(s, 0.0, 7200.0, 300.0);
+        results.push_back(s);
+        fused.push_back(which);
+    }
+    REQUIRE(!results.empty());
+    for (std::size_t k = 1; k < results.size(); ++k) {
+        INFO(isa_name(fused[0]) << " vs " << isa_name(fused[k]));
+        for (int c = 0; c < component_count; ++c) {
+            const auto a = results[0].values(static_cast<component>(c));
+            const auto b = results[k].values(static_cast<component>(c));
+            CHECK(std::equal(a.begin(), a.end(), b.begin()));
+        }
+    }
+    SECTION("SSE2 (unfused) agrees closely") {
+        if (!isa_supported(isa::sse2)) return;
+        o.kernel_isa = isa::sse2;
+        swarm_state s = population;
+        propagator(o).propagate(s, 0.0, 7200.0, 300.0);
+        for (std::size_t i = 0; i < s.size(); ++i) CHECK(position_error(s, i, results[0].position(i)) < 1e-4);
+    }
+}
+
+TEST_CASE("stabilisation options are validated", "[encke]") {
+    propagator_options o;
+    for (const double bad : {0.0, -1e-3, std::nan(""), HUGE_VAL}) {
+        o.stabilise_threshold = bad;
+        CHECK_THROWS_AS(propagator(o), input_error);
+    }
+    CHECK(parse_stabilise_mode("auto", "x") == stabilise_mode::automatic);
+    CHECK(parse_stabilise_mode("off", "x") == stabilise_mode::off);
+    CHECK(parse_stabilise_mode("always", "x") == stabilise_mode::always);
+    CHECK_THROWS_WITH(parse_stabilise_mode("sometimes", "--stabilise"),
+                      Catch::Contains("--stabilise") && Catch::Contains("'sometimes'"));
+}
