@@ -7,3 +7,12 @@ foreach(src ${SWARMPROP_BENCH_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PRIVATE swarmprop_internal benchmark::benchmark)
 endforeach()
+
+# Study programs: plain executables that print a table (not Google Benchmark).
+file(GLOB SWARMPROP_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/study_*.cpp)
+foreach(src ${SWARMPROP_STUDY_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE -ffp-contract=off)
+  target_link_libraries(${name} PRIVATE swarmprop_internal)
+endforeach()

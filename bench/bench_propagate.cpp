@@ -41,6 +41,8 @@ void bm_propagate(benchmark::State& bs) {
     opt.threads = unsigned(bs.range(2));
     opt.kernel_isa = which;
     opt.forces.moon = opt.forces.sun = bs.range(4) != 0;
+    // Cowell: at 10 s a LEO lane would be stabilised (bench_encke.cpp measures that).
+    opt.stabilise = stabilise_mode::off;
     const propagator prop(opt);
     swarm_state s = circular_population(n);
     // 640 steps = 10 blocks per call: a one-block call also measures waking the

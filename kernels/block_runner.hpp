@@ -207,6 +207,7 @@ template <method_id M, int NB, class V>
     typename Step::template scratch<V> s[T];
     typename Step::template scratch<V> deviation[T];
     encke_reference<V, E> reference[T];
+    kepler_start<V> start[T];
     mask stabilised[T];
     bool any_cowell[T], any_stabilised[T];
     std::size_t lane[T * W];
@@ -225,10 +226,10 @@ template <method_id M, int NB, class V>
                 stabilised[t] = stabilised_lanes<NB>(b[t].r, b[t].v, b[t].a0, b[t].alive, h, st[0], block);
                 any_stabilised[t] = L::any(stabilised[t]);
                 any_cowell[t] = L::any(b[t].alive && !stabilised[t]);
-                if (any_stabilised[t])
-                    make_encke_reference<E, stage_fractions<M>>(make_kepler_start(b[t].r, b[t].v, block.mu_central), h,
-                                                       stabilised[t], reference[t], block.mu_central);
+                if (any_stabilised[t]) start[t] = make_kepler_start(b[t].r, b[t].v, block.mu_central);
             }
+            make_encke_references<E, stage_fractions<M>>(start, stabilised, any_stabilised, batches, h,
+                                                         block.mu_central, reference);
             static_for<E>([&](auto j) {
                 constexpr std::size_t J = decltype(j)::value;
                 for (std::size_t t = 0; t < batches; ++t) {

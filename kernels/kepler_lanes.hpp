@@ -4,10 +4,10 @@
 // hyperbolic lanes, no orbital elements (no singularity for circular or
 // equatorial orbits). With alpha = 2/r0 - v0^2/mu, sigma0 = r0.v0/sqrt(mu) and
 // psi = alpha chi^2, the universal anomaly chi solves
-//   F(chi) = sigma0 chi^2 c2 + (1 - alpha r0) chi^3 c3 + r0 chi - sqrt(mu) dt = 0,
+//   F(chi) = r0 chi c1 + sigma0 chi^2 c2 + chi^3 c3 - sqrt(mu) dt = 0,
 // F'(chi) = r(chi) > 0, and the state follows from the Lagrange coefficients
 //   f = 1 - chi^2 c2 / r0,  g = dt - chi^3 c3 / sqrt(mu),
-//   fdot = sqrt(mu) chi (psi c3 - 1) / (r r0),  gdot = 1 - chi^2 c2 / r.
+//   fdot = -sqrt(mu) chi c1 / (r r0),  gdot = 1 - chi^2 c2 / r.
 // The root is found with Laguerre's method (Conway 1986, Celest. Mech. 39,
 // 199), kept inside a bracket that every evaluation of the monotone F narrows
 // (bisection when a step leaves it), so it converges from any start. Each lane
@@ -24,11 +24,13 @@ template <class V>
 struct kepler_start {
     vec3<V> r0, v0;
     V r0_norm;
+    V inv_r0;       // 1 / r0
     V sigma0;       // r0.v0 / sqrt(mu)
+    V v0_sq;        // |v0|^2
     V alpha;        // 2/r0 - v0^2/mu = 1/a (negative for hyperbolas)
     V one_minus_alpha_r0;
-    V period;       // 2 pi / n for elliptic lanes, 0 otherwise
-    double sqrt_mu;
+    V revolutions_per_second;  // n / (2 pi) for elliptic lanes, 0 otherwise
+    double sqrt_mu, inv_sqrt_mu;
 };
 
 template <class V>
@@ -38,103 +40,165 @@ inline kepler_start<V> make_kepler_start(const vec3<V>& r0, const vec3<V>& v0, d
     k.r0 = r0;
     k.v0 = v0;
     k.sqrt_mu = std::sqrt(mu);
+    k.inv_sqrt_mu = 1.0 / k.sqrt_mu;
     k.r0_norm = L::sqrt(norm2(r0));
-    k.sigma0 = dot(r0, v0) / V(k.sqrt_mu);
-    k.alpha = V(2.0) / k.r0_norm - norm2(v0) / V(mu);
+    k.inv_r0 = V(1.0) / k.r0_norm;
+    k.sigma0 = dot(r0, v0) * V(k.inv_sqrt_mu);
+    k.v0_sq = norm2(v0);
+    k.alpha = L::fma(V(2.0), k.inv_r0, -k.v0_sq * V(1.0 / mu));
     k.one_minus_alpha_r0 = L::fma(-k.alpha, k.r0_norm, V(1.0));
-    // n = sqrt(mu alpha^3); the period 2 pi / n is used to drop whole revolutions.
+    // n / (2 pi) = sqrt(mu alpha^3) / (2 pi): whole revolutions are dropped.
     const V n = V(k.sqrt_mu) * (k.alpha * L::sqrt(L::abs(k.alpha)));
-    k.period = L::select(k.alpha > V(0.0), V(2.0 * 3.14159265358979323846) / n, V(0.0));
+    k.revolutions_per_second = L::select(k.alpha > V(0.0), n * V(1.0 / (2.0 * 3.14159265358979323846)), V(0.0));
     return k;
 }
 
-// F(chi) and its first two derivatives, from the Stumpff values at psi.
+// dt with whole revolutions of elliptic lanes dropped (same position, smaller
+// chi). The period is only formed when some lane has a revolution to drop:
+// for the others fma(-0, period, dt) is dt exactly, so no lane's result
+// depends on whether it was formed.
 template <class V>
-struct kepler_residual {
-    V f, r, dr;  // F - sqrt(mu) dt, F' = r, F''
-    stumpff_values<V> c;
+inline V without_revolutions(const kepler_start<V>& k, const V& dt, V* revolutions_out = nullptr) noexcept {
+    using L = lane_ops<V>;
+    const V revolutions = L::nearbyint(dt * k.revolutions_per_second);
+    if (revolutions_out) *revolutions_out = revolutions;
+    if (!L::any(revolutions != V(0.0))) return dt;
+    const V period = L::select(revolutions != V(0.0), V(1.0) / k.revolutions_per_second, V(0.0));
+    return L::fma(-revolutions, period, dt);
+}
+
+// The universal functions U_k = chi^k c_k(alpha chi^2) at one chi, which obey
+// U3' = U2, U2' = U1, U1' = U0, U0' = -alpha U1 (d/dchi), and from which
+//   F = r0 U1 + sigma0 U2 + U3 - sqrt(mu) dt,  F' = r = r0 U0 + sigma0 U1 + U2,
+//   F'' = sigma0 U0 + (1 - alpha r0) U1.
+template <class V>
+struct universal_functions {
+    V u0, u1, u2, u3;
 };
 
 template <class V>
-inline kepler_residual<V> kepler_equation(const kepler_start<V>& k, const V& chi, const V& scaled_dt) noexcept {
-    using L = lane_ops<V>;
+inline universal_functions<V> universal_at(const kepler_start<V>& k, const V& chi) noexcept {
     const V chi2 = chi * chi;
-    const V psi = k.alpha * chi2;
-    kepler_residual<V> e;
-    e.c = stumpff(psi);
-    const V chi2_c2 = chi2 * e.c.c2;
-    const V chi3_c3 = chi2 * chi * e.c.c3;
-    e.f = L::fma(k.sigma0, chi2_c2, L::fma(k.one_minus_alpha_r0, chi3_c3, L::fma(k.r0_norm, chi, -scaled_dt)));
-    // r = chi^2 c2 + sigma0 chi (1 - psi c3) + r0 (1 - psi c2)
-    e.r = L::fma(k.one_minus_alpha_r0, chi2_c2, L::fma(k.sigma0 * chi, e.c.c1, k.r0_norm));
-    // F'' = sigma0 (1 - psi c2) + (1 - alpha r0) chi (1 - psi c3)
-    e.dr = L::fma(k.sigma0, e.c.c0, k.one_minus_alpha_r0 * chi * e.c.c1);
-    return e;
+    const stumpff_values<V> c = stumpff(k.alpha * chi2);
+    return {c.c0, chi * c.c1, chi2 * c.c2, chi2 * chi * c.c3};
 }
 
 // The two-body state dt after the start, and its distance |r|.
 template <class V>
 struct kepler_state {
     vec3<V> r, v;
-    V r_norm;
-    V chi;  // the universal anomaly reached (for guesses at nearby times)
+    V r_norm, inv_r;
+    V chi;  // the universal anomaly reached
 };
 
 inline constexpr int kepler_max_iterations = 60;
 
-// Solves for chi from the initial guess chi0 (any finite value). Lanes whose
-// mask is false are not iterated (their result is garbage, not used).
-// need_velocity: also form fdot, gdot.
-template <bool NeedVelocity, class V>
-inline kepler_state<V> kepler_solve(const kepler_start<V>& k, const V& dt_in, const V& chi0,
-                                    const typename lane_ops<V>::mask& active) noexcept {
+// A lane stops when its Laguerre update is at most this fraction of chi: the
+// method converges cubically, so the updated chi is then exact to rounding,
+// and the universal functions are carried to it by their Taylor series
+// (second order; the next term is ~psi (1e-7)^3 of them).
+inline constexpr double kepler_last_update = 1e-7;
+
+// One lane-vector's root search in progress. Split into begin / iterate /
+// finish so that a tile can interleave its batches' iterations (their
+// dependency chains are independent, like the stages in block_runner.hpp).
+template <class V>
+struct kepler_search {
+    V dt;            // with whole revolutions dropped
+    V scaled_dt;     // sqrt(mu) dt
+    V chi, lo, hi;   // iterate and bracket
+    typename lane_ops<V>::mask running;
+    universal_functions<V> last;  // at the final chi of each stopped lane
+};
+
+// Starts the search for chi(dt_in) from the guess chi0. Lanes whose mask is
+// false are not iterated (their result is garbage, not used).
+template <class V>
+inline kepler_search<V> kepler_begin(const kepler_start<V>& k, const V& dt_in, const V& chi0,
+                                     const typename lane_ops<V>::mask& active) noexcept {
     using L = lane_ops<V>;
-    // Whole revolutions of elliptic lanes are dropped: same position, smaller chi.
-    const V revolutions = L::select(k.period > V(0.0), L::nearbyint(dt_in / k.period), V(0.0));
-    const V dt = L::fma(-revolutions, k.period, dt_in);
-    const V scaled_dt = V(k.sqrt_mu) * dt;
+    kepler_search<V> s;
+    s.dt = without_revolutions(k, dt_in);
+    s.scaled_dt = V(k.sqrt_mu) * s.dt;
     // F(0) = -sqrt(mu) dt: chi has the sign of dt. Bracket [lo, hi].
     const V inf(1.0 / 0.0);
-    V lo = L::select(dt >= V(0.0), V(0.0), -inf);
-    V hi = L::select(dt >= V(0.0), inf, V(0.0));
-    V chi = chi0;
-    auto running = active && (dt != V(0.0));
-    chi = L::select(dt == V(0.0), V(0.0), chi);
-    for (int it = 0; it < kepler_max_iterations && L::any(running); ++it) {
-        const kepler_residual<V> e = kepler_equation(k, chi, scaled_dt);
-        lo = L::select(running && e.f < V(0.0), L::max(lo, chi), lo);
-        hi = L::select(running && e.f > V(0.0), L::select(hi < chi, hi, chi), hi);
-        // Laguerre with n = 5: dchi = 5 F / (F' + sign(F') sqrt(|16 F'^2 - 20 F F''|)), F' = r > 0.
-        const V disc = L::abs(L::fma(V(16.0) * e.r, e.r, V(-20.0) * e.f * e.dr));
-        const V step = (V(5.0) * e.f) / (e.r + L::sqrt(disc));
-        V next = chi - step;
-        // Outside the bracket (or not finite): bisect, or expand an open side.
-        const auto inside = (next > lo) && (next < hi);
-        const V bisect = L::select(lo == -inf, V(2.0) * hi - V(1.0),
-                                   L::select(hi == inf, V(2.0) * lo + V(1.0), V(0.5) * (lo + hi)));
-        next = L::select(inside, next, bisect);
-        const V change = L::abs(next - chi);
-        chi = L::select(running, next, chi);
-        // Converged when the update is below 1e-13 of chi (the next would be
-        // below rounding: Laguerre converges cubically) or the bracket closed.
-        running = running && (change > V(1e-13) * L::abs(chi)) && (hi - lo > V(4e-16) * L::abs(chi));
-    }
-    const kepler_residual<V> e = kepler_equation(k, chi, scaled_dt);
-    const V chi2_c2 = chi * chi * e.c.c2;
-    const V chi3_c3 = chi * chi * chi * e.c.c3;
-    const V f = V(1.0) - chi2_c2 / k.r0_norm;
-    const V g = dt - chi3_c3 / V(k.sqrt_mu);
-    kepler_state<V> s;
-    s.r = fma3(f, k.r0, g * k.v0);
-    s.r_norm = e.r;
-    s.chi = chi;
-    if constexpr (NeedVelocity) {
-        const V psi = k.alpha * (chi * chi);
-        const V fdot = V(k.sqrt_mu) * chi * L::fma(psi, e.c.c3, V(-1.0)) / (e.r * k.r0_norm);
-        const V gdot = V(1.0) - chi2_c2 / e.r;
-        s.v = fma3(fdot, k.r0, gdot * k.v0);
-    }
+    s.lo = L::select(s.dt >= V(0.0), V(0.0), -inf);
+    s.hi = L::select(s.dt >= V(0.0), inf, V(0.0));
+    s.chi = L::select(s.dt == V(0.0), V(0.0), chi0);
+    s.running = active;
+    s.last = {V(1.0), V(0.0), V(0.0), V(0.0)};
     return s;
+}
+
+// One evaluation and Laguerre update (Conway 1986, n = 5). Returns whether
+// any lane is still running.
+template <class V>
+inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexcept {
+    using L = lane_ops<V>;
+    const V inf(1.0 / 0.0);
+    const universal_functions<V> u = universal_at(k, s.chi);
+    const V f = L::fma(k.r0_norm, u.u1, L::fma(k.sigma0, u.u2, u.u3 - s.scaled_dt));
+    const V r = L::fma(k.r0_norm, u.u0, L::fma(k.sigma0, u.u1, u.u2));
+    const V dr = L::fma(k.sigma0, u.u0, k.one_minus_alpha_r0 * u.u1);
+    s.lo = L::select(s.running && f < V(0.0), L::max(s.lo, s.chi), s.lo);
+    s.hi = L::select(s.running && f > V(0.0), L::select(s.hi < s.chi, s.hi, s.chi), s.hi);
+    // dchi = 5 F / (F' + sign(F') sqrt(|16 F'^2 - 20 F F''|)), F' = r > 0.
+    const V disc = L::abs(L::fma(V(16.0) * r, r, V(-20.0) * f * dr));
+    const V step = (V(5.0) * f) / (r + L::sqrt(disc));
+    V next = s.chi - step;
+    const auto done = s.running && (L::abs(step) <= V(kepler_last_update) * L::abs(s.chi));
+    // Carry the functions from chi to next = chi + d (Taylor, second order).
+    const V d = -step;
+    const V half_d2 = V(0.5) * d * d;
+    const V alpha_u1 = k.alpha * u.u1;
+    const universal_functions<V> carried{L::fma(-alpha_u1, d, L::fma(-k.alpha * u.u0, half_d2, u.u0)),
+                                         L::fma(u.u0, d, L::fma(-alpha_u1, half_d2, u.u1)),
+                                         L::fma(u.u1, d, L::fma(u.u0, half_d2, u.u2)),
+                                         L::fma(u.u2, d, L::fma(u.u1, half_d2, u.u3))};
+    s.last = {L::select(done, carried.u0, s.last.u0), L::select(done, carried.u1, s.last.u1),
+              L::select(done, carried.u2, s.last.u2), L::select(done, carried.u3, s.last.u3)};
+    // Outside the bracket (or not finite): bisect, or expand an open side.
+    // (The ends count as inside: a step below half an ulp returns chi itself.)
+    const auto inside = (next >= s.lo) && (next <= s.hi);
+    const V bisect = L::select(s.lo == -inf, V(2.0) * s.hi - V(1.0),
+                               L::select(s.hi == inf, V(2.0) * s.lo + V(1.0), V(0.5) * (s.lo + s.hi)));
+    next = L::select(inside || done, next, bisect);
+    s.chi = L::select(s.running, next, s.chi);
+    s.running = s.running && !done;
+    return L::any(s.running);
+}
+
+// The state at the search's final chi (lanes that never stopped within
+// kepler_max_iterations get NaN and fail as non-finite).
+template <bool NeedVelocity, class V>
+inline kepler_state<V> kepler_finish(const kepler_start<V>& k, const kepler_search<V>& s) noexcept {
+    using L = lane_ops<V>;
+    const universal_functions<V>& u = s.last;
+    const V failed = L::select(s.running, V(0.0 / 0.0), V(1.0));
+    // f = 1 - U2/r0, g = dt - U3/sqrt(mu), fdot = -sqrt(mu) U1/(r r0), gdot = 1 - U2/r.
+    const V f = L::fma(-u.u2, k.inv_r0, V(1.0)) * failed;
+    const V g = L::fma(-u.u3, V(k.inv_sqrt_mu), s.dt);
+    kepler_state<V> out;
+    out.r = fma3(f, k.r0, g * k.v0);
+    out.r_norm = L::fma(k.r0_norm, u.u0, L::fma(k.sigma0, u.u1, u.u2));
+    out.inv_r = V(1.0) / out.r_norm;
+    out.chi = s.chi;
+    if constexpr (NeedVelocity) {
+        const V fdot = (V(-k.sqrt_mu) * u.u1) * (k.inv_r0 * out.inv_r);
+        const V gdot = L::fma(-u.u2, out.inv_r, V(1.0));
+        out.v = fma3(fdot, k.r0, gdot * k.v0);
+    }
+    return out;
+}
+
+// The whole solve for one lane vector.
+template <bool NeedVelocity, class V>
+inline kepler_state<V> kepler_solve(const kepler_start<V>& k, const V& dt, const V& chi0,
+                                    const typename lane_ops<V>::mask& active) noexcept {
+    kepler_search<V> s = kepler_begin(k, dt, chi0, active);
+    for (int it = 0; it < kepler_max_iterations && kepler_iterate(k, s); ++it) {
+    }
+    return kepler_finish<NeedVelocity>(k, s);
 }
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

@@ -506,3 +506,48 @@ TEST_CASE("cli: a symbolic link as output is refused and left alone", "[cli]") {
     CHECK(fs::is_symlink(dir / "link.csv"));
     CHECK(read_text(dir / "real.csv") == "precious\n");
 }
+
+TEST_CASE("cli: stabilisation options and the stabilised_steps column", "[cli][encke]") {
+    const fs::path dir = scratch_dir("stabilise");
+    // A LEO object (60 s is ~1% of its orbit) and a GEO object (7e-4 of its orbit).
+    write_text(dir / "in.csv", good_header + "leo,6778000,0,0,0,7668.6,0\ngeo,42164000,0,0,0,3074.66,0\n");
+    const std::vector<std::string> base = {"propagate", "--input", "in.csv", "--output", "out.csv", "--method",
+                                           "rk4", "--step", "60", "--duration", "3600", "--bodies", "earth"};
+    SECTION("auto: only the LEO object is stabilised") {
+        const run_result r = run_cli(dir, base);
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        CHECK_THAT(summary_value(r.out, "stabilisation"), Contains("auto") && Contains("0.001"));
+        CHECK_THAT(summary_value(r.out, "stabilised"), Contains("1 objects"));
+        const std::vector<std::string> rows = lines_of(read_text(dir / "out.csv"));
+        REQUIRE(rows.size() == 3);
+        CHECK(rows[1].ends_with(",60,ok"));
+        CHECK(rows[2].ends_with(",0,ok"));
+    }
+    SECTION("off and always") {
+        run_result r = run_cli(dir, with(base, "--stabilise", "off"));
+        REQUIRE(r.exit_code == 0);
+        std::vector<std::string> rows = lines_of(read_text(dir / "out.csv"));
+        CHECK(rows[1].ends_with(",0,ok"));
+        r = run_cli(dir, with(base, "--stabilise", "always"));
+        REQUIRE(r.exit_code == 0);
+        rows = lines_of(read_text(dir / "out.csv"));
+        CHECK(rows[2].ends_with(",60,ok"));
+    }
+    SECTION("a higher threshold keeps LEO on Cowell") {
+        const run_result r = run_cli(dir, with(base, "--stabilise-threshold", "0.05"));
+        REQUIRE(r.exit_code == 0);
+        CHECK(lines_of(read_text(dir / "out.csv"))[1].ends_with(",0,ok"));
+    }
+    SECTION("bad values are refused and write nothing") {
+        for (const auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
+                 {"--stabilise", "sometimes"}, {"--stabilise-threshold", "0"}, {"--stabilise-threshold", "-1"},
+                 {"--stabilise-threshold", "nan"}, {"--stabilise-threshold", "x"}}) {
+            const run_result r = run_cli(dir, with(base, option, value));
+            INFO(option << " " << value << ": " << r.err);
+            CHECK(r.exit_code == 2);
+            CHECK_THAT(r.err, Contains(value));
+            CHECK(!fs::exists(dir / "out.csv"));
+        }
+    }
+}
