@@ -42,6 +42,14 @@ std::vector<named_orbit> test_orbits() {
     const double e = 1.0 + 8000e3 / 36600e3;
     const cartesian_state at_perigee = to_cartesian({a, e, 0.5, 2.0, 1.0, 0.0}, mu);
     orbits[3].state = kepler_propagate(at_perigee, mu, -7200.0);
+    // Hard cases for the solver: e = 0.99 (perigee 7,000 km), an exactly
+    // parabolic state (escape speed at perigee), and a retrograde equatorial
+    // circle.
+    orbits.push_back({"e = 0.99", to_cartesian({700000e3, 0.99, 0.3, 0.0, 0.0, 0.0}, mu)});
+    const double rp = 7000e3;
+    orbits.push_back({"parabolic", cartesian_state{Eigen::Vector3d(rp, 0.0, 0.0),
+                                                   Eigen::Vector3d(0.0, std::sqrt(2.0 * mu / rp), 0.0)}});
+    orbits.push_back({"retrograde equatorial circle", to_cartesian({7000e3, 0.0, pi, 0.0, 0.0, 0.0}, mu)});
     return orbits;
 }
 
