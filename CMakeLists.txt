@@ -21,13 +21,16 @@ include(cmake/swarmprop_kernels.cmake)
 set(SWARMPROP_FP_FLAGS -ffp-contract=off -fno-fast-math)
 
 file(GLOB SWARMPROP_LIBRARY_SOURCES CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+     ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp ${PROJECT_SOURCE_DIR}/src/study/*.cpp)
 # Compiled once; linked into the shared library and into a static archive that
 # lets the tests reach internal (hidden) functions too.
 add_library(swarmprop_objects OBJECT ${SWARMPROP_LIBRARY_SOURCES})
 set_target_properties(swarmprop_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_definitions(swarmprop_objects PRIVATE SWARMPROP_BUILDING)
+# Not an ISA flag: sqrt without errno (same results), so that the study's
+# per-step sampling loop vectorises.
+set_source_files_properties(src/study/osculating_statistics.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_compile_options(swarmprop_objects PRIVATE ${SWARMPROP_FP_FLAGS} -Wall -Wextra)
 target_include_directories(swarmprop_objects PRIVATE
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/kernels)

@@ -8,8 +8,9 @@ mode=${1:-run}
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${SWARMPROP_BUILD_DIR:-$root/build}
 
+# python3-matplotlib: scripts/plot_technote_study.py (the technote study's plots).
 packages=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libxsimd-dev liberfa-dev
-          libbenchmark-dev catch2)
+          libbenchmark-dev catch2 python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

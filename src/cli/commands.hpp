@@ -14,5 +14,6 @@ int run_propagate(arguments args);
 int run_methods(arguments args);
 int run_isas(arguments args);
 int run_scenario(arguments args);
+int run_study(arguments args);
 
 }  // namespace swarmprop::cli

@@ -24,6 +24,7 @@ constexpr command commands[] = {
     {"methods", "list the integration methods", run_methods},
     {"isas", "list the SIMD instruction sets and which this CPU supports", run_isas},
     {"scenario", "write the default scenario (constellation + debris cloud) as CSV", run_scenario},
+    {"study", "reproduce the technote's accuracy study (study technote --output DIR)", run_study},
 };
 
 void print_overview(std::FILE* out) {
