@@ -128,14 +128,14 @@ def style_of(m):
     return ":" if m.startswith("sy") else ("--" if m in POLYNOMIAL else "-")
 
 
-def two_panels(pop, shape, xy_top, xy_bottom):
-    """Every method of `pop` on two panels; xy_* map a method's runs to (xs, ys)."""
+def panels(pop, shape, xys, figsize):
+    """Every method of `pop` on len(xys) log-log panels; xys map a method's runs to (xs, ys)."""
     methods = [m for m in POLYNOMIAL + RUNGE_KUTTA + [s for s, _ in SYMPLECTIC_PAIRS] if m in pop]
     c = colours(methods)
-    fig, axes = plt.subplots(*shape, figsize=(8, 9) if shape == (2, 1) else (13, 5.5),
-                             sharex=shape == (2, 1))
+    fig, axes = plt.subplots(*shape, figsize=figsize, squeeze=False)
+    axes = axes.flatten()
     for m in methods:
-        for ax, xy in zip(axes, (xy_top, xy_bottom)):
+        for ax, xy in zip(axes, xys):
             xs, ys = xy(pop[m])
             loglog(ax, xs, ys, color=c[m], linestyle=style_of(m), marker=".", label=m)
     return fig, axes
@@ -144,30 +144,34 @@ def two_panels(pop, shape, xy_top, xy_bottom):
 def population_figure(pop, out):
     lanes = int(next(iter(pop.values()))[0]["lanes"])
     steps = lambda runs: [r["step_s"] for r in runs]  # noqa: E731
-    fig, (top, bottom) = two_panels(
-        pop, (2, 1), lambda runs: (steps(runs), [r["sma_std_mean_km"] for r in runs]),
-        lambda runs: (steps(runs), [r["sma_abs_drift_median_km"] for r in runs]))
+    fig, (top, bottom) = panels(
+        pop, (2, 1), [lambda runs: (steps(runs), [r["sma_std_mean_km"] for r in runs]),
+                      lambda runs: (steps(runs), [r["sma_abs_drift_median_km"] for r in runs])], (8, 9))
     top.set_title(f"Population of {lanes} orbits: SMA statistics vs step")
     finish(top, "mean over lanes of the SMA std (km)", [(THRESHOLD_KM, "1e-3 km")])
     finish(bottom, "median over lanes of |SMA drift| (km)")
-    bottom.set_xlabel("step (s)")
     top.legend(fontsize=7, ncol=4)
+    bottom.set_xlabel("step (s)")
     save(fig, out, "population.png")
 
 
 def work_precision(pop, out):
-    # Cost of one object over one orbit: measured ns per object-step x steps per orbit.
-    cost = lambda runs: [r["ns_per_object_step"] * PERIOD_S / r["step_s"] for r in runs]  # noqa: E731
-    fig, (left, right) = two_panels(
-        pop, (1, 2), lambda runs: (cost(runs), [r["pos_err_median_km"] for r in runs]),
-        lambda runs: (cost(runs), [r["sma_std_mean_km"] for r in runs]))
-    left.set_title("Position error after 10 days (median over lanes)")
-    right.set_title("SMA standard deviation (mean over lanes)")
-    finish(left, "km")
-    finish(right, "km", [(THRESHOLD_KM, "1e-3 km")])
-    for ax in (left, right):
-        ax.set_xlabel("measured ns per object per orbit (1 thread, AVX-512)")
-    left.legend(fontsize=7, ncol=3)
+    """Top row: against the measured time (ns per object-step from the runs x
+    steps per orbit); bottom row: against force evaluations per orbit, which
+    does not depend on the machine's load."""
+    ns = lambda runs: [r["ns_per_object_step"] * PERIOD_S / r["step_s"] for r in runs]  # noqa: E731
+    evals = lambda runs: [r["evals_per_step"] * PERIOD_S / r["step_s"] for r in runs]  # noqa: E731
+    error = lambda runs: [r["pos_err_median_km"] for r in runs]  # noqa: E731
+    sma = lambda runs: [r["sma_std_mean_km"] for r in runs]  # noqa: E731
+    fig, axes = panels(pop, (2, 2), [lambda r: (ns(r), error(r)), lambda r: (ns(r), sma(r)),
+                                     lambda r: (evals(r), error(r)), lambda r: (evals(r), sma(r))], (13, 11))
+    axes[0].set_title("Position error after 10 days (median over lanes)")
+    axes[1].set_title("SMA standard deviation (mean over lanes)")
+    for k, ax in enumerate(axes):
+        finish(ax, "km", [(THRESHOLD_KM, "1e-3 km")] if k % 2 else ())
+        ax.set_xlabel("measured ns per object per orbit (1 thread, AVX-512)" if k < 2
+                      else "force evaluations per object per orbit")
+    axes[0].legend(fontsize=7, ncol=3)
     save(fig, out, "work_precision.png")
 
 

@@ -155,6 +155,7 @@ TEST_CASE("a tiny study: degradation with the step, thread count irrelevant", "[
     CHECK(one.reference.method == method_id::rk8);
     CHECK(one.reference.step == 10.0);
     for (std::size_t k = 0; k < one.runs.size(); ++k) {
+        CHECK(one.runs[k].propagate_cpu_seconds > 0.0);
         CHECK(one.runs[k].mean[0] == two.runs[k].mean[0]);
         CHECK(one.runs[k].stddev[1] == two.runs[k].stddev[1]);
         CHECK(one.runs[k].final_x == two.runs[k].final_x);
@@ -205,6 +206,7 @@ TEST_CASE("study settings are validated before any run", "[study]") {
     CHECK_THROWS_WITH(validate(bad([](study_settings& s) { s.methods = {method_id::q, method_id::q}; })),
                       Contains("q is listed twice"));
     CHECK_THROWS_WITH(validate(bad([](study_settings& s) { s.lanes = 0; })), Contains("at least one lane"));
+    CHECK_THROWS_WITH(validate(bad([](study_settings& s) { s.lanes = 2000000; })), Contains("at most 1048576"));
     CHECK_THROWS_WITH(validate(bad([](study_settings& s) { s.duration = -1; })), Contains("duration"));
     CHECK_NOTHROW(validate(tiny_settings()));
 }
@@ -227,4 +229,27 @@ TEST_CASE("study output: all files or none", "[study]") {
     CHECK_THROWS_WITH(check_output_directory(file), Contains("is not a directory"));
     CHECK_THROWS_WITH(check_output_directory(scratch("missing") / "a" / "b"), Contains("is not a directory"));
     CHECK(read_text(file) == "keep");
+}
+
+TEST_CASE("the committed study results are complete and the page shows them", "[study]") {
+    const fs::path docs = fs::path(SWARMPROP_SOURCE_DIR) / "docs";
+    std::istringstream accuracy(read_text(docs / "technote_study" / "accuracy.csv"));
+    std::string line;
+    std::getline(accuracy, line);
+    CHECK(line ==
+          "method,step_s,sma_mean_km,sma_std_km,pea_mean_km,pea_std_km,apa_mean_km,apa_std_km,evals_per_step,"
+          "ns_per_object_step");
+    int rows = 0;
+    while (std::getline(accuracy, line)) ++rows;
+    CHECK(rows == method_count * 26);
+    // Every image and file the page links to exists.
+    const std::string page = read_text(docs / "technote_study.md");
+    std::size_t links = 0;
+    for (std::size_t at = page.find("](technote_study/"); at != std::string::npos;
+         at = page.find("](technote_study/", at + 1)) {
+        const std::size_t begin = at + 2, end = page.find(')', begin);
+        CHECK(fs::exists(docs / page.substr(begin, end - begin)));
+        ++links;
+    }
+    CHECK(links >= 7);  // three data files, four plots
 }

@@ -56,7 +56,9 @@ run_summary summarise(const run_result& run, const run_result& ref) {
     s.sma_drift = spread_of(std::move(drift));
     s.abs_sma_drift = spread_of(std::move(abs_drift));
     s.position_error = spread_of(std::move(error));
-    s.ns_per_object_step = run.steps_taken && lanes ? run.propagate_seconds * 1e9 / (double(lanes) * double(run.steps_taken)) : nan;
+    const double object_steps = double(lanes) * double(run.timed_steps);
+    s.ns_per_object_step = object_steps > 0 ? run.propagate_cpu_seconds * 1e9 / object_steps : nan;
+    s.ns_per_object_step_wall = object_steps > 0 ? run.propagate_seconds * 1e9 / object_steps : nan;
     return s;
 }
 

@@ -29,7 +29,9 @@ struct run_summary {
     // final position errors.
     std::array<spread, element_count> std_over_lanes;
     spread sma_drift, abs_sma_drift, position_error;
-    double ns_per_object_step;  // measured: time in propagator::step / (lanes x steps)
+    // Measured: thread CPU time (and wall time) in propagator::step / (lanes x
+    // steps), over the timed steps (every 8th, see run_result).
+    double ns_per_object_step, ns_per_object_step_wall;
 };
 
 SWARMPROP_API run_summary summarise(const run_result& run, const run_result& reference);

@@ -45,20 +45,37 @@ bool has(const study_settings& s, method_id m) {
 
 // Signs of lane 0's SMA drift along the steps, where |drift| exceeds the
 // drift window's lower end: "-" and "+", "x" for a lost orbit, "." for
-// below the window. Returns the pattern and the number of sign changes.
-std::pair<std::string, int> drift_signs(const method_series& s) {
-    std::string pattern;
-    int changes = 0;
+// below the window. Also counts the sign changes and the steps at which
+// |drift| is smaller than at the previous such step (not monotonous).
+struct drift_pattern {
+    std::string signs;
+    int sign_changes = 0;
+    int decreases = 0;
+};
+drift_pattern drift_signs(const method_series& s) {
+    drift_pattern p;
     char last = 0;
+    double last_abs = 0.0;
     for (const run_summary* r : s.summaries) {
         char c = '.';
         if (std::isnan(r->single_sma_drift)) c = 'x';
         else if (std::abs(r->single_sma_drift) > drift_window_low) c = r->single_sma_drift < 0 ? '-' : '+';
-        if ((c == '-' || c == '+') && last && c != last) ++changes;
-        if (c == '-' || c == '+') last = c;
-        pattern += c;
+        if (c == '-' || c == '+') {
+            if (last && c != last) ++p.sign_changes;
+            if (last && std::abs(r->single_sma_drift) < last_abs) ++p.decreases;
+            last = c;
+            last_abs = std::abs(r->single_sma_drift);
+        }
+        p.signs += c;
     }
-    return {pattern, changes};
+    return p;
+}
+
+// Median over a method's runs of the measured ns per object-step.
+double median_cost(const method_series& s) {
+    std::vector<double> ns;
+    for (const run_summary* r : s.summaries) ns.push_back(r->ns_per_object_step);
+    return spread_of(std::move(ns)).median;
 }
 
 const run_summary* at_step(const method_series& s, double h) {
@@ -139,11 +156,11 @@ std::string summary_markdown(const study_settings& settings, const study_runs& r
           "Order: observed order of the SMA drift.\n\n";
     md += header({"method", "order", "evals (ours/technote)", "SMA std at smallest step, lane 0",
                   "same, population mean", "(a)", "(b)", "(c)", "(d)", "observed order", "drift signs (lane 0)",
-                  "sign changes"});
+                  "sign changes", "drift magnitude decreases", "ns/object-step"});
     for (method_id m : settings.methods) {
         const method_series s = series_of(m, runs, summaries);
         const method_info& info = method(m);
-        const auto [signs, changes] = drift_signs(s);
+        const drift_pattern drift = drift_signs(s);
         const auto order = observed_drift_order(s);
         md += cells(
             {name(m), std::to_string(info.order),
@@ -156,15 +173,19 @@ std::string summary_markdown(const study_settings& settings, const study_runs& r
                  s, [&](const run_summary& r) { return r.single_std[0] <= 1.1 * floor.single_std[0]; })),
              step_text(largest_step_keeping(
                  s, [&](const run_summary& r) { return r.single_std[1] <= 1.1 * floor.single_std[1]; })),
-             order ? format("%.2f", *order) : "n/a", "`" + signs + "`", std::to_string(changes)});
+             order ? format("%.2f", *order) : "n/a", "`" + drift.signs + "`", std::to_string(drift.sign_changes),
+             std::to_string(drift.decreases), format("%.3g", median_cost(s))});
     }
     md += "\nDrift signs: one character per step of the sweep (increasing): `-`/`+` the sign of lane 0's "
-          "time-mean SMA minus the reference's where it exceeds 1e-6 km, `.` below, `x` orbit lost.\n\n";
+          "time-mean SMA minus the reference's where it exceeds 1e-6 km, `.` below, `x` orbit lost. "
+          "Drift magnitude decreases: steps where |drift| is smaller than at the previous signed step. "
+          "ns/object-step: median over the method's runs of the thread CPU time in propagator::step per "
+          "object-step (measured, 1 thread per run).\n\n";
 
     const auto compare = [&](method_id a, method_id b) {
         std::string t = "## " + name(a) + " against " + name(b) + "\n\n";
         t += header({"step (s)", "SMA std lane 0, " + name(a), name(b), "perigee std lane 0, " + name(a), name(b),
-                     "median |SMA drift|, " + name(a), name(b), "median position error, " + name(a), name(b)});
+                     "median abs SMA drift, " + name(a), name(b), "median position error, " + name(a), name(b)});
         const method_series sa = series_of(a, runs, summaries), sb = series_of(b, runs, summaries);
         for (std::size_t k = 0; k < sa.runs.size(); ++k) {
             const run_summary* ra = sa.summaries[k];

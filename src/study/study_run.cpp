@@ -1,6 +1,7 @@
 #include "study/study_run.hpp"
 
 #include <tbb/info.h>
+#include <time.h>
 
 #include <algorithm>
 #include <atomic>
@@ -23,6 +24,13 @@ namespace swarmprop::study {
 namespace {
 
 using clock_type = std::chrono::steady_clock;
+constexpr std::size_t max_lanes = std::size_t(1) << 20;
+
+double thread_cpu_seconds() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 std::string text(double x) {
     std::ostringstream s;
@@ -52,6 +60,9 @@ void validate(const study_settings& s) {
     if (!std::isfinite(s.duration) || !(s.duration > 0.0))
         throw input_error("study duration " + text(s.duration) + " s must be finite and > 0");
     if (s.lanes == 0) throw input_error("study population: needs at least one lane");
+    // Every lane is sampled at every step of every run: 2^20 lanes already take days.
+    if (s.lanes > max_lanes)
+        throw input_error("study population " + std::to_string(s.lanes) + ": at most " + std::to_string(max_lanes));
     if (s.methods.empty()) throw input_error("study methods: the list is empty");
     if (s.steps.empty()) throw input_error("study steps: the list is empty");
     std::set<int> methods;
@@ -85,13 +96,26 @@ run_result run_configuration(const study_settings& settings, const swarm_state& 
     osculating_statistics stats(state.size());
     stats.add(state);
     const std::size_t n = step_count(settings.duration, step);
+    // The cost of the steps is timed on every 8th step only (wall and thread
+    // CPU time): reading the thread CPU clock is a system call, which on every
+    // step added ~10 % to the run.
+    constexpr std::size_t timing_stride = 8;
     clock_type::duration in_step{};
+    double cpu_in_step = 0.0;
+    std::size_t timed_steps = 0;
     for (std::size_t k = 0; k < n; ++k) {
         const double t = double(k) * step;
         const double h = k + 1 == n ? settings.duration - t : step;
-        const auto before = clock_type::now();
-        engine.step(state, t, h);
-        in_step += clock_type::now() - before;
+        if (k % timing_stride == 0) {
+            const auto before = clock_type::now();
+            const double cpu_before = thread_cpu_seconds();
+            engine.step(state, t, h);
+            cpu_in_step += thread_cpu_seconds() - cpu_before;
+            in_step += clock_type::now() - before;
+            ++timed_steps;
+        } else {
+            engine.step(state, t, h);
+        }
         stats.add(state);
     }
 
@@ -115,7 +139,9 @@ run_result run_configuration(const study_settings& settings, const swarm_state& 
     r.final_x.assign(x.begin(), x.end());
     r.final_y.assign(y.begin(), y.end());
     r.final_z.assign(z.begin(), z.end());
+    r.timed_steps = timed_steps;
     r.propagate_seconds = std::chrono::duration<double>(in_step).count();
+    r.propagate_cpu_seconds = cpu_in_step;
     r.total_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
     return r;
 }

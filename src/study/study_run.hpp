@@ -30,22 +30,28 @@ struct study_settings {
 
 // Throws input_error naming the setting for an empty method or step list, a
 // step that is not finite and > 0 or is longer than the duration, a duplicate
-// step or method, lanes == 0, or a duration that is not finite and > 0.
+// step or method, lanes == 0 or > 2^20, or a duration that is not finite and > 0.
 SWARMPROP_API void validate(const study_settings& settings);
 
 // The result of one (method, step) over the population.
 struct run_result {
-    method_id method;
-    double step;                 // s
-    std::size_t steps_taken;     // the last step is shortened if step does not divide the duration
+    method_id method = method_id::rk4;
+    double step = 0.0;           // s
+    std::size_t steps_taken = 0;  // the last step is shortened if step does not divide the duration
     // Per lane: time mean and standard deviation (m) of each element, over the
     // initial state and the state after every step.
     std::array<std::vector<double>, element_count> mean, stddev;
     // Per lane: status ok at the end and elliptic at every sample ("survived").
     std::vector<unsigned char> survived;
     std::vector<double> final_x, final_y, final_z;  // m
-    double propagate_seconds;    // wall time inside propagator::step only
-    double total_seconds;        // including the sampling
+    // Timing of the steps k = 0, 8, 16, ... (timed_steps of them): wall time
+    // and CPU time of the running thread inside propagator::step. The CPU time
+    // is the cost of the steps even when the machine is shared (wall time then
+    // includes the time the thread waited for a core).
+    std::size_t timed_steps = 0;
+    double propagate_seconds = 0.0;
+    double propagate_cpu_seconds = 0.0;
+    double total_seconds = 0.0;  // including the sampling
     unsigned char ok(std::size_t lane) const noexcept { return survived[lane]; }
 };
 

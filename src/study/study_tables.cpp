@@ -56,7 +56,7 @@ std::string population_csv(const study_runs& runs, const std::vector<run_summary
         "sma_std_mean_km,sma_std_median_km,sma_std_max_km,pea_std_mean_km,pea_std_max_km,"
         "apa_std_mean_km,apa_std_max_km,sma_drift_mean_km,sma_drift_std_km,sma_abs_drift_median_km,"
         "sma_abs_drift_max_km,single_sma_drift_km,pos_err_median_km,pos_err_max_km,single_pos_err_km,"
-        "ns_per_object_step,run_s\n";
+        "ns_per_object_step,ns_per_object_step_wall,run_s\n";
     for (std::size_t k = 0; k < runs.runs.size(); ++k) {
         const run_result& r = runs.runs[k];
         const run_summary& s = summaries[k];
@@ -71,7 +71,7 @@ std::string population_csv(const study_runs& runs, const std::vector<run_summary
                     csv_number(km(s.abs_sma_drift.max)), csv_number(km(s.single_sma_drift)),
                     csv_number(km(s.position_error.median)), csv_number(km(s.position_error.max)),
                     csv_number(km(s.single_position_error)), csv_number(s.ns_per_object_step),
-                    csv_number(r.total_seconds)});
+                    csv_number(s.ns_per_object_step_wall), csv_number(r.total_seconds)});
     }
     return csv;
 }
