@@ -172,9 +172,7 @@ TEST_CASE("a tiny study: degradation with the step, thread count irrelevant", "[
     CHECK((rk4_60.single_mean[0] - technote_earth_radius) / 1e3 == Approx(217.11).margin(0.05));
 
     const std::string csv = accuracy_csv(one, s);
-    CHECK(csv.rfind("method,step_s,sma_mean_km,sma_std_km,pea_mean_km,pea_std_km,apa_mean_km,apa_std_km,"
-                    "evals_per_step,ns_per_object_step\nrk4,300,",
-                    0) == 0);
+    CHECK(csv.rfind(test::technote_accuracy_header + "\nrk4,300,", 0) == 0);
     CHECK_THAT(csv, Contains("\nsy4,60,"));
     CHECK_THAT(summary_markdown(settings, one, s), Contains("## sy4 against rk4"));
 }
@@ -233,14 +231,8 @@ TEST_CASE("study output: all files or none", "[study]") {
 
 TEST_CASE("the committed study results are complete and the page shows them", "[study]") {
     const fs::path docs = fs::path(SWARMPROP_SOURCE_DIR) / "docs";
-    std::istringstream accuracy(read_text(docs / "technote_study" / "accuracy.csv"));
-    std::string line;
-    std::getline(accuracy, line);
-    CHECK(line ==
-          "method,step_s,sma_mean_km,sma_std_km,pea_mean_km,pea_std_km,apa_mean_km,apa_std_km,evals_per_step,"
-          "ns_per_object_step");
-    int rows = 0;
-    while (std::getline(accuracy, line)) ++rows;
+    const auto [header, rows] = test::header_and_row_count(read_text(docs / "technote_study" / "accuracy.csv"));
+    CHECK(header == test::technote_accuracy_header);
     CHECK(rows == method_count * 26);
     // Every image and file the page links to exists.
     const std::string page = read_text(docs / "technote_study.md");

@@ -68,15 +68,8 @@ TEST_CASE("study: a tiny run writes accuracy.csv, population.csv and summary.md"
     const outcome r =
         study(dir, "technote --output " + (dir / "out").string() + " --population 3 --days 0.05 --methods rk4,q --steps 60,120");
     REQUIRE(r.exit_code == 0);
-    const std::string accuracy = read_text(dir / "out" / "accuracy.csv");
-    std::istringstream lines(accuracy);
-    std::string line;
-    std::getline(lines, line);
-    CHECK(line ==
-          "method,step_s,sma_mean_km,sma_std_km,pea_mean_km,pea_std_km,apa_mean_km,apa_std_km,evals_per_step,"
-          "ns_per_object_step");
-    int rows = 0;
-    while (std::getline(lines, line)) ++rows;
+    const auto [header, rows] = swarmprop::test::header_and_row_count(read_text(dir / "out" / "accuracy.csv"));
+    CHECK(header == swarmprop::test::technote_accuracy_header);
     CHECK(rows == 4);
     CHECK_THAT(read_text(dir / "out" / "population.csv"), Contains("\nq,120,3,3,3,0,"));
     CHECK_THAT(read_text(dir / "out" / "summary.md"), Contains("## q against rk4"));
