@@ -1,0 +1,212 @@
+#include "study/study_claims.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+#include "study/technote_orbit.hpp"
+
+namespace swarmprop::study {
+
+namespace {
+
+constexpr double km = 1000.0;
+constexpr double sma_threshold = 1e-3 * km;  // the 1e-3 km
+constexpr double drift_window_low = 1e-6 * km, drift_window_high = 1e-1 * km;
+
+std::string format(const char* pattern, double x) {
+    if (std::isnan(x)) return "nan";
+    char text[64];
+    std::snprintf(text, sizeof text, pattern, x);
+    return text;
+}
+std::string km3(double metres) { return format("%.3g", metres / km); }
+std::string step_text(const std::optional<double>& h) { return h ? format("%g", *h) : "none"; }
+std::string name(method_id m) { return std::string(method(m).name); }
+
+std::string header(std::initializer_list<std::string> cells) {
+    std::string line = "|", rule = "|";
+    for (const std::string& c : cells) {
+        line += " " + c + " |";
+        rule += "---|";
+    }
+    return line + "\n" + rule + "\n";
+}
+std::string cells(std::initializer_list<std::string> values) {
+    std::string line = "|";
+    for (const std::string& v : values) line += " " + v + " |";
+    return line + "\n";
+}
+
+bool has(const study_settings& s, method_id m) {
+    return std::find(s.methods.begin(), s.methods.end(), m) != s.methods.end();
+}
+
+// Signs of lane 0's SMA drift along the steps, where |drift| exceeds the
+// drift window's lower end: "-" and "+", "x" for a lost orbit, "." for
+// below the window. Also counts the sign changes and the steps at which
+// |drift| is smaller than at the previous such step (not monotonous).
+struct drift_pattern {
+    std::string signs;
+    int sign_changes = 0;
+    int decreases = 0;
+};
+drift_pattern drift_signs(const method_series& s) {
+    drift_pattern p;
+    char last = 0;
+    double last_abs = 0.0;
+    for (const run_summary* r : s.summaries) {
+        char c = '.';
+        if (std::isnan(r->single_sma_drift)) c = 'x';
+        else if (std::abs(r->single_sma_drift) > drift_window_low) c = r->single_sma_drift < 0 ? '-' : '+';
+        if (c == '-' || c == '+') {
+            if (last && c != last) ++p.sign_changes;
+            if (last && std::abs(r->single_sma_drift) < last_abs) ++p.decreases;
+            last = c;
+            last_abs = std::abs(r->single_sma_drift);
+        }
+        p.signs += c;
+    }
+    return p;
+}
+
+// Median over a method's runs of the measured ns per object-step.
+double median_cost(const method_series& s) {
+    std::vector<double> ns;
+    for (const run_summary* r : s.summaries) ns.push_back(r->ns_per_object_step);
+    return spread_of(std::move(ns)).median;
+}
+
+const run_summary* at_step(const method_series& s, double h) {
+    for (std::size_t k = 0; k < s.runs.size(); ++k)
+        if (s.runs[k]->step == h) return s.summaries[k];
+    return nullptr;
+}
+
+}  // namespace
+
+method_series series_of(method_id m, const study_runs& runs, const std::vector<run_summary>& summaries) {
+    method_series s{m, {}, {}};
+    std::vector<std::size_t> index;
+    for (std::size_t k = 0; k < runs.runs.size(); ++k)
+        if (runs.runs[k].method == m) index.push_back(k);
+    std::sort(index.begin(), index.end(),
+              [&](std::size_t a, std::size_t b) { return runs.runs[a].step < runs.runs[b].step; });
+    for (std::size_t k : index) {
+        s.runs.push_back(&runs.runs[k]);
+        s.summaries.push_back(&summaries[k]);
+    }
+    return s;
+}
+
+std::optional<double> largest_step_keeping(const method_series& s,
+                                           const std::function<bool(const run_summary&)>& keeps) {
+    std::optional<double> best;
+    for (std::size_t k = 0; k < s.runs.size(); ++k) {
+        if (!keeps(*s.summaries[k])) break;
+        best = s.runs[k]->step;
+    }
+    return best;
+}
+
+std::optional<double> observed_drift_order(const method_series& s) {
+    std::vector<double> lx, ly;
+    for (std::size_t k = 0; k < s.runs.size(); ++k) {
+        const run_summary& r = *s.summaries[k];
+        const double d = r.abs_sma_drift.median;
+        if (r.lanes_lost == 0 && d >= drift_window_low && d <= drift_window_high) {
+            lx.push_back(std::log(s.runs[k]->step));
+            ly.push_back(std::log(d));
+        }
+    }
+    if (lx.size() < 2) return std::nullopt;
+    const double n = double(lx.size());
+    const double mx = std::accumulate(lx.begin(), lx.end(), 0.0) / n;
+    const double my = std::accumulate(ly.begin(), ly.end(), 0.0) / n;
+    double sxy = 0.0, sxx = 0.0;
+    for (std::size_t i = 0; i < lx.size(); ++i) {
+        sxy += (lx[i] - mx) * (ly[i] - my);
+        sxx += (lx[i] - mx) * (lx[i] - mx);
+    }
+    return sxy / sxx;
+}
+
+std::string summary_markdown(const study_settings& settings, const study_runs& runs,
+                             const std::vector<run_summary>& summaries) {
+    const run_summary floor = summarise(runs.reference, runs.reference);
+    std::string md = "# Technote study: the numbers (generated by `swarmprop study technote`)\n\n";
+    md += "Population " + std::to_string(settings.lanes) + " orbits (lane 0 = the technote orbit), " +
+          format("%g", settings.duration / 86400.0) + " days, epoch JD(TT) " +
+          format("%.6f", settings.forces.epoch_jd_tt1 + settings.forces.epoch_jd_tt2) + ", " +
+          std::to_string(runs.runs.size()) + " runs, " + format("%.1f", runs.wall_seconds) + " s wall with " +
+          std::to_string(runs.threads) + " runs at once. Reference: " + name(runs.reference.method) + " at " +
+          format("%g", runs.reference.step) + " s. Lengths in km.\n\n";
+
+    md += "## Floor (the reference run)\n\n";
+    md += "Lane 0: SMA std " + km3(floor.single_std[0]) + ", perigee std " + km3(floor.single_std[1]) +
+          ". Population: SMA std mean " + km3(floor.std_over_lanes[0].mean) + ", median " +
+          km3(floor.std_over_lanes[0].median) + ", max " + km3(floor.std_over_lanes[0].max) +
+          "; perigee std mean " + km3(floor.std_over_lanes[1].mean) + ", max " + km3(floor.std_over_lanes[1].max) +
+          ".\n\n";
+
+    md += "## Per method\n\n";
+    md += "Largest step (s) keeping: (a) lane 0 SMA std < 1e-3 km; (b) every lane's SMA std < 1e-3 km; "
+          "(c) lane 0 SMA std <= 1.1 x floor; (d) lane 0 perigee std <= 1.1 x floor. "
+          "Order: observed order of the SMA drift.\n\n";
+    md += header({"method", "order", "evals (ours/technote)", "SMA std at smallest step, lane 0",
+                  "same, population mean", "(a)", "(b)", "(c)", "(d)", "observed order", "drift signs (lane 0)",
+                  "sign changes", "drift magnitude decreases", "ns/object-step"});
+    for (method_id m : settings.methods) {
+        const method_series s = series_of(m, runs, summaries);
+        const method_info& info = method(m);
+        const drift_pattern drift = drift_signs(s);
+        const auto order = observed_drift_order(s);
+        md += cells(
+            {name(m), std::to_string(info.order),
+             std::to_string(info.evaluations_per_step) + "/" + std::to_string(info.technote_evaluations),
+             km3(s.summaries.front()->single_std[0]), km3(s.summaries.front()->std_over_lanes[0].mean),
+             step_text(largest_step_keeping(s, [](const run_summary& r) { return r.single_std[0] < sma_threshold; })),
+             step_text(largest_step_keeping(
+                 s, [](const run_summary& r) { return r.lanes_lost == 0 && r.std_over_lanes[0].max < sma_threshold; })),
+             step_text(largest_step_keeping(
+                 s, [&](const run_summary& r) { return r.single_std[0] <= 1.1 * floor.single_std[0]; })),
+             step_text(largest_step_keeping(
+                 s, [&](const run_summary& r) { return r.single_std[1] <= 1.1 * floor.single_std[1]; })),
+             order ? format("%.2f", *order) : "n/a", "`" + drift.signs + "`", std::to_string(drift.sign_changes),
+             std::to_string(drift.decreases), format("%.3g", median_cost(s))});
+    }
+    md += "\nDrift signs: one character per step of the sweep (increasing): `-`/`+` the sign of lane 0's "
+          "time-mean SMA minus the reference's where it exceeds 1e-6 km, `.` below, `x` orbit lost. "
+          "Drift magnitude decreases: steps where |drift| is smaller than at the previous signed step. "
+          "ns/object-step: median over the method's runs of the thread CPU time in propagator::step per "
+          "object-step (measured, 1 thread per run).\n\n";
+
+    const auto compare = [&](method_id a, method_id b) {
+        std::string t = "## " + name(a) + " against " + name(b) + "\n\n";
+        t += header({"step (s)", "SMA std lane 0, " + name(a), name(b), "perigee std lane 0, " + name(a), name(b),
+                     "median abs SMA drift, " + name(a), name(b), "median position error, " + name(a), name(b)});
+        const method_series sa = series_of(a, runs, summaries), sb = series_of(b, runs, summaries);
+        for (std::size_t k = 0; k < sa.runs.size(); ++k) {
+            const run_summary* ra = sa.summaries[k];
+            const run_summary* rb = at_step(sb, sa.runs[k]->step);
+            if (!rb) continue;
+            t += cells({format("%g", sa.runs[k]->step), km3(ra->single_std[0]), km3(rb->single_std[0]),
+                        km3(ra->single_std[1]), km3(rb->single_std[1]), km3(ra->abs_sma_drift.median),
+                        km3(rb->abs_sma_drift.median), km3(ra->position_error.median),
+                        km3(rb->position_error.median)});
+        }
+        return t + "\n";
+    };
+    if (has(settings, method_id::q) && has(settings, method_id::rk4)) md += compare(method_id::q, method_id::rk4);
+    const std::pair<method_id, method_id> pairs[] = {{method_id::sy2, method_id::rk2b},
+                                                     {method_id::sy4, method_id::rk4},
+                                                     {method_id::sy6, method_id::rk6},
+                                                     {method_id::sy8, method_id::rk8},
+                                                     {method_id::sy8, method_id::sy6}};
+    for (const auto& [a, b] : pairs)
+        if (has(settings, a) && has(settings, b)) md += compare(a, b);
+    return md;
+}
+
+}  // namespace swarmprop::study
