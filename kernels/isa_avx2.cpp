@@ -1,11 +1,17 @@
-// Instantiates every kernel for the avx2 ISA (flags: cmake/swarmprop_kernels.cmake).
+// Instantiates every kernel (and the gravity micro-kernel) for the avx2 ISA (flags: cmake/swarmprop_kernels.cmake).
 #define SWARMPROP_KERNEL_NS isa_avx2
 #include "block_runner.hpp"
+#include "gravity_limit.hpp"
 
 namespace swarmprop::kernels {
 
 const kernel_table& kernel_table_avx2() noexcept {
     static const kernel_table table = isa_avx2::make_kernel_table<xsimd::batch<double, xsimd::fma3<xsimd::avx2>>>();
+    return table;
+}
+
+const gravity_limit_table& gravity_limit_avx2() noexcept {
+    static const gravity_limit_table table = isa_avx2::make_gravity_limit_table<xsimd::batch<double, xsimd::fma3<xsimd::avx2>>>();
     return table;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "swarmprop/constants.hpp"
+
 namespace swarmprop::detail {
 
 const body_ephemeris::node& body_ephemeris::node_at(std::int64_t index) const {
@@ -49,6 +51,26 @@ third_body_positions body_ephemeris::at(double t_seconds) const {
         }
     }
     return out;
+}
+
+kernels::stage_bodies stage_bodies_at(const force_model& forces, const body_ephemeris& ephemeris, double t) {
+    kernels::stage_bodies st{};
+    if (forces.third_body_count() == 0) return st;
+    const auto pos = ephemeris.at(t);
+    int b = 0;
+    auto add = [&](const std::array<double, 3>& rb, double mu) {
+        const double d = std::sqrt(rb[0] * rb[0] + rb[1] * rb[1] + rb[2] * rb[2]);
+        const double k = mu / (d * d * d);
+        for (int c = 0; c < 3; ++c) {
+            st.position[b][c] = rb[c];
+            st.indirect[b][c] = k * rb[c];
+        }
+        st.mu[b] = mu;
+        ++b;
+    };
+    if (forces.moon) add(pos.moon, constants::mu_moon);
+    if (forces.sun) add(pos.sun, constants::mu_sun);
+    return st;
 }
 
 }  // namespace swarmprop::detail

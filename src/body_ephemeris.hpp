@@ -20,6 +20,7 @@
 #include <mutex>
 
 #include "ephemeris.hpp"
+#include "kernel_api.hpp"
 
 namespace swarmprop::detail {
 
@@ -44,5 +45,10 @@ private:
     mutable std::array<node, 8> m_cache{};  // recently used nodes
     mutable std::size_t m_next_slot = 0;
 };
+
+// Everything the kernels need at one evaluation time t (seconds after the
+// epoch): the model's third-body positions, their GM and the indirect term
+// mu_b r_b/|r_b|^3 (SPEC section 1). All zero for the two-body problem.
+kernels::stage_bodies stage_bodies_at(const force_model& forces, const body_ephemeris& ephemeris, double t);
 
 }  // namespace swarmprop::detail

@@ -26,8 +26,18 @@ namespace swarmprop {
 namespace {
 
 // Steps per block: a tile keeps its lanes in registers for this many steps.
-// The stage data of a block is computed before the tiles run.
 constexpr std::size_t steps_per_block = 64;
+
+// The stage data of a chunk of blocks is computed before the tiles run, and
+// each tile then runs every block of the chunk (one parallel region per chunk:
+// waking TBB's workers costs ~1 ms here, so one region per 64-step block made
+// 2 threads only 1.6x at 16,384 objects). A chunk's stage data stays below
+// this many bytes (RK8 with Moon and Sun: 1,408 steps; RK4: 4,672).
+constexpr std::size_t chunk_stage_bytes = std::size_t(2) << 20;
+
+// Two-body runs read no stage data: a chunk is bounded only by its step
+// lengths (8 bytes per step).
+constexpr std::size_t max_chunk_steps = 64 * 1024;
 
 // More threads than this is a mistake, not a machine (TBB's arena fails far above).
 constexpr unsigned max_threads = 4096;
@@ -40,28 +50,6 @@ std::string number_text(double x) {
     s.precision(17);
     s << x;
     return s.str();
-}
-
-// Everything the kernels need at one evaluation time t (seconds after epoch).
-kernels::stage_bodies bodies_at(const force_model& forces, const detail::body_ephemeris& ephemeris,
-                               double t) {
-    kernels::stage_bodies st{};
-    if (forces.third_body_count() == 0) return st;
-    const auto pos = ephemeris.at(t);
-    int b = 0;
-    auto add = [&](const std::array<double, 3>& rb, double mu) {
-        const double d = std::sqrt(rb[0] * rb[0] + rb[1] * rb[1] + rb[2] * rb[2]);
-        const double k = mu / (d * d * d);
-        for (int c = 0; c < 3; ++c) {
-            st.position[b][c] = rb[c];
-            st.indirect[b][c] = k * rb[c];
-        }
-        st.mu[b] = mu;
-        ++b;
-    };
-    if (forces.moon) add(pos.moon, constants::mu_moon);
-    if (forces.sun) add(pos.sun, constants::mu_sun);
-    return st;
 }
 
 // ERFA's eraEpv00 is meant for 1900-2100 (its documentation); outside it the
@@ -148,29 +136,52 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     const std::size_t padded = state.padded_size();
     const std::size_t tiles = (padded + tile_lanes - 1) / tile_lanes;
 
-    // Reused across calls on this thread: no allocation per step or call.
+    // Steps per chunk: whole blocks within the stage budget (two-body: one
+    // block of unused, zeroed stage data serves every block).
+    const std::size_t step_bytes = evals * sizeof(kernels::stage_bodies);
+    const std::size_t chunk_steps =
+        nb == 0 ? max_chunk_steps
+                : std::max<std::size_t>(1, chunk_stage_bytes / step_bytes / steps_per_block) * steps_per_block;
+    const std::size_t chunk = std::min(count, chunk_steps);
+    const std::size_t chunk_blocks = (chunk + steps_per_block - 1) / steps_per_block;
+
+    // Reused across calls on this thread: no allocation per step, and none per
+    // call once a call of this size has run.
     thread_local std::vector<kernels::stage_bodies> stages;
     thread_local std::vector<double> h;
-    stages.resize(steps_per_block * evals);
-    h.resize(steps_per_block);
+    thread_local std::vector<kernels::step_block> blocks;
+    stages.resize((nb == 0 ? steps_per_block : chunk_blocks * steps_per_block) * evals);
+    h.resize(chunk);
+    blocks.resize(chunk_blocks);
     std::atomic<std::size_t> failed{0};
 
-    for (std::size_t first = 0; first < count; first += steps_per_block) {
-        const std::size_t n = std::min(steps_per_block, count - first);
+    for (std::size_t first = 0; first < count; first += chunk) {
+        const std::size_t n = std::min(chunk, count - first);
         for (std::size_t k = 0; k < n; ++k) {
-            const double t = t_of(first + k);
             h[k] = h_of(first + k);
+            if (nb == 0) continue;
+            const double t = t_of(first + k);
             for (std::size_t e = 0; e < evals; ++e)
-                stages[k * evals + e] = bodies_at(options.forces, *ephemeris, t + fractions[e] * h[k]);
+                stages[k * evals + e] = detail::stage_bodies_at(options.forces, *ephemeris, t + fractions[e] * h[k]);
         }
-        const kernels::step_block block{stages.data(), h.data(), n, constants::mu_earth,
-                                        constants::earth_mean_radius * constants::earth_mean_radius};
+        const std::size_t n_blocks = (n + steps_per_block - 1) / steps_per_block;
+        for (std::size_t b = 0; b < n_blocks; ++b) {
+            const std::size_t k0 = b * steps_per_block;
+            blocks[b] = kernels::step_block{stages.data() + (nb == 0 ? 0 : k0 * evals), h.data() + k0,
+                                            std::min(steps_per_block, n - k0), constants::mu_earth,
+                                            constants::earth_mean_radius * constants::earth_mean_radius};
+        }
+        // Each tile runs all blocks of the chunk; its lanes stay in L2 between
+        // blocks. (A pointer, not the thread_local: inside a lambda run by a
+        // worker, the name would denote the worker's own, empty, vector.)
+        const kernels::step_block* const chunk_blocks_of_caller = blocks.data();
         auto run_tiles = [&](const tbb::blocked_range<std::size_t>& range) {
             std::size_t local = 0;
             for (std::size_t tile = range.begin(); tile != range.end(); ++tile) {
                 const std::size_t begin = tile * tile_lanes;
                 const std::size_t end = std::min(padded, begin + tile_lanes);
-                local += kernel(lanes, begin, end, block);
+                for (std::size_t b = 0; b < n_blocks; ++b)
+                    local += kernel(lanes, begin, end, chunk_blocks_of_caller[b]);
             }
             failed += local;
         };
