@@ -10,7 +10,7 @@
 //
 // --cases=fast (default; a few minutes), table1 (what scripts/table1.py needs
 // for README's modern Table 1) or full (the whole matrix: 16 methods x 6 sizes x
-// 2 threads x every ISA x 2 force models, ~1,550 cases; an estimated 20-30
+// 2 threads x every ISA x 2 force models, 1,744 cases; an estimated 20-30
 // min with --benchmark_min_time=0.2, not yet timed end to end). --benchmark_filter narrows any set further; the
 // names are key:value paths, e.g.
 //   propagate/method:rk4/isa:avx512/bodies:earth/population:cowell/attitude:off/objects:65536/threads:1
