@@ -155,7 +155,9 @@ def table1(res, context, clock):
     isa = res.best_isa()
     if isa is None:
         return None
-    limit2 = res.limit_evals_per_s(isa, SEM, 2)
+    # Per core: the one-thread figure against the one-thread limit (two-thread
+    # figures on a shared machine depend on what else runs).
+    limit1 = res.limit_evals_per_s(isa, SEM, 1)
     rows = []
     for m in METHODS:
         one = res.find("propagate", method=m, isa=isa, bodies=SEM, objects=1, threads=1)
@@ -167,7 +169,8 @@ def table1(res, context, clock):
         b2 = 1e9 / b2v["object_steps_per_s"]
         evals = int(b2v["evaluations_per_step"])
         tn = TECHNOTE.get(m)
-        frac = None if limit2 is None else b2v["object_steps_per_s"] * evals / limit2
+        b1v = res.find("propagate", method=m, isa=isa, bodies=SEM, objects=1048576, threads=1)
+        frac = None if limit1 is None or b1v is None else b1v["object_steps_per_s"] * evals / limit1
         rows.append("| {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
             m, tn[0] if tn else "-", tn[1] if tn else "-", evals, fmt(1e6 / one["object_steps_per_s"]),
             fmt(b2), fmt(ratio(b1, b2), 2), fmt(ratio(scalar, b1)), pct(frac)))
@@ -179,14 +182,14 @@ def table1(res, context, clock):
         "",
         "| method | technote evaluations | technote us/step (Athlon 900, 1 vessel) | our evaluations | "
         "ours, 1 object: us/step | ours, 1M objects on 2 threads: ns/object-step | 2 threads / 1 thread (1M) | "
-        "speed-up per core over the scalar loop (1M) | fraction of the gravity limit (1M, 2 threads) |",
+        "speed-up per core over the scalar loop (1M) | fraction of the gravity limit (1M, 1 thread) |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     foot = [
         "",
         "One object: a whole propagate() call per step, third-body positions included. Scalar loop: "
         "`scalar_loop/...` (one vessel at a time, array of structures, plain doubles). Gravity limit: "
-        "`gravity_limit/...` on 2 threads, evaluations per second of bare point-mass accelerations "
+        "`gravity_limit/...` on 1 thread, evaluations per second of bare point-mass accelerations "
         "(three point masses per evaluation here), so the fraction is "
         "object-steps/s x evaluations per step / limit.",
     ]
