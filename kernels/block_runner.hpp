@@ -194,8 +194,10 @@ inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size
 // A batch whose lanes are all of one mode computes only that one.
 // flatten: the stages, the static_for lambdas and the gravity are all inlined
 // into the loops; GCC's inlining limits would otherwise leave calls there.
-template <method_id M, int NB, class V>
-[[gnu::flatten]] std::size_t run_block(const lane_arrays& la, std::size_t begin, std::size_t end,
+// Stabilise = false: the Cowell-only loop of a run with stabilisation off
+// (no mode decision, none of the Encke code in the stage loop).
+template <method_id M, int NB, class V, bool Stabilise>
+[[gnu::flatten]] std::size_t run_tiles(const lane_arrays& la, std::size_t begin, std::size_t end,
                                        const step_block& block) noexcept {
     using L = lane_ops<V>;
     using Step = step_for<M>;
@@ -212,6 +214,8 @@ template <method_id M, int NB, class V>
     bool any_cowell[T], any_stabilised[T];
     std::size_t lane[T * W];
     const vec3<V> zero{V(0.0), V(0.0), V(0.0)};
+    if constexpr (!Stabilise)
+        for (std::size_t t = 0; t < T; ++t) any_cowell[t] = true;
     std::size_t failed = 0;
     for (std::size_t i = begin; i < end; i += T * W) {
         // (A ternary, not std::min: no inline function shared with baseline code.)
@@ -222,14 +226,16 @@ template <method_id M, int NB, class V>
         for (std::size_t n = 0; any && n < block.n_steps; ++n) {
             const V h(block.h[n]);
             const stage_bodies* st = block.stages + n * E;
-            for (std::size_t t = 0; t < batches; ++t) {
-                stabilised[t] = stabilised_lanes<NB>(b[t].r, b[t].v, b[t].a0, b[t].alive, h, st[0], block);
-                any_stabilised[t] = L::any(stabilised[t]);
-                any_cowell[t] = L::any(b[t].alive && !stabilised[t]);
-                if (any_stabilised[t]) start[t] = make_kepler_start(b[t].r, b[t].v, block.mu_central);
+            if constexpr (Stabilise) {
+                for (std::size_t t = 0; t < batches; ++t) {
+                    stabilised[t] = stabilised_lanes<NB>(b[t].r, b[t].v, b[t].a0, b[t].alive, h, st[0], block);
+                    any_stabilised[t] = L::any(stabilised[t]);
+                    any_cowell[t] = L::any(b[t].alive && !stabilised[t]);
+                    if (any_stabilised[t]) start[t] = make_kepler_start(b[t].r, b[t].v, block.mu_central);
+                }
+                make_encke_references<E, stage_fractions<M>>(start, stabilised, any_stabilised, batches, h,
+                                                             block.mu_central, reference);
             }
-            make_encke_references<E, stage_fractions<M>>(start, stabilised, any_stabilised, batches, h,
-                                                         block.mu_central, reference);
             static_for<E>([&](auto j) {
                 constexpr std::size_t J = decltype(j)::value;
                 for (std::size_t t = 0; t < batches; ++t) {
@@ -237,7 +243,7 @@ template <method_id M, int NB, class V>
                         cowell_force<NB, V> force{b[t].a0, st, block.mu_central};
                         Step::template stage<J>(b[t].r, b[t].v, h, force, s[t]);
                     }
-                    if (any_stabilised[t]) {
+                    if (Stabilise && any_stabilised[t]) {
                         encke_force<NB, V, E, stage_fractions<M>> force{b[t].a0, st, &reference[t]};
                         Step::template stage<J>(zero, zero, h, force, deviation[t]);
                     }
@@ -247,7 +253,7 @@ template <method_id M, int NB, class V>
                 vec3<V> r1 = b[t].r;
                 vec3<V> v1 = b[t].v;
                 if (any_cowell[t]) Step::finish(r1, v1, h, s[t]);
-                if (any_stabilised[t]) {
+                if (Stabilise && any_stabilised[t]) {
                     vec3<V> dr = zero;
                     vec3<V> dv = zero;
                     Step::finish(dr, dv, h, deviation[t]);
@@ -256,12 +262,20 @@ template <method_id M, int NB, class V>
                     v1 = select3(stabilised[t], reference[t].v_end + dv, v1);
                 }
                 accept_step(b[t], r1, v1, block);
-                b[t].stabilised = L::select(stabilised[t] && b[t].alive, b[t].stabilised + V(1.0), b[t].stabilised);
+                if constexpr (Stabilise)
+                    b[t].stabilised =
+                        L::select(stabilised[t] && b[t].alive, b[t].stabilised + V(1.0), b[t].stabilised);
             }
         }
         for (std::size_t t = 0; t < batches; ++t) failed += store_batch(la, lane + t * W, b[t]);
     }
     return failed;
+}
+
+template <method_id M, int NB, class V>
+std::size_t run_block(const lane_arrays& la, std::size_t begin, std::size_t end, const step_block& block) noexcept {
+    return block.stabilise == stabilise_mode_code::off ? run_tiles<M, NB, V, false>(la, begin, end, block)
+                                                       : run_tiles<M, NB, V, true>(la, begin, end, block);
 }
 
 // The table of one ISA: every method x every third-body count.

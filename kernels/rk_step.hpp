@@ -27,35 +27,66 @@ inline vec3<V> weighted_sum(const W& w, const vec3<V>* k) noexcept {
     return sum;
 }
 
+// The same method in Nystrom form. The acceleration depends on the position
+// only, so the velocity stages V_j = v + sum_i a_ji K_i (K_i = h A_i) can be
+// substituted into the position stages:
+//   R_j = r + h (sum_i a_ji) v + h sum_k (A^2)_jk K_k,
+//   r1 = r + h (sum_j b_j) v + h sum_k (b A)_k K_k,   v1 = v + sum_j b_j K_j,
+// which is algebraically the Runge-Kutta step above (Hairer, Norsett & Wanner,
+// Solving ODEs I, sec. II.14) with about half the stage sums and no position
+// increments to keep. A^2 and b A are formed at compile time.
+template <const auto& T>
+struct nystrom_coefficients {
+    static constexpr std::size_t S = T.stages;
+    struct table {
+        double row_sum[S];   // sum_i a_ji (= c_j)
+        double a2[S][S];     // (A^2)_jk, nonzero for k < j - 1
+        double b_sum;        // sum_j b_j (= 1)
+        double ba[S];        // (b A)_k
+    };
+    static constexpr table value = [] {
+        table t{};
+        for (std::size_t j = 0; j < S; ++j) {
+            for (std::size_t i = 0; i < S; ++i) t.row_sum[j] += T.a[j][i];
+            for (std::size_t k = 0; k < S; ++k)
+                for (std::size_t i = 0; i < S; ++i) t.a2[j][k] += T.a[j][i] * T.a[i][k];
+        }
+        for (std::size_t j = 0; j < S; ++j) {
+            t.b_sum += T.b[j];
+            for (std::size_t k = 0; k < S; ++k) t.ba[k] += T.b[j] * T.a[j][k];
+        }
+        return t;
+    }();
+};
+
 template <const auto& T>
 struct rk_step {
     static constexpr std::size_t evaluations = T.stages;
+    static constexpr const auto& N = nystrom_coefficients<T>::value;
 
     template <class V>
     struct scratch {
-        vec3<V> kr[T.stages];
-        vec3<V> kv[T.stages];
+        vec3<V> kv[T.stages];  // K_j = h A(R_j)
     };
 
     template <std::size_t J, class V, class Force>
     static void stage(const vec3<V>& r, const vec3<V>& v, const V& h, Force& force,
                       scratch<V>& s) noexcept {
         if constexpr (J == 0) {
-            s.kr[0] = h * v;
             s.kv[0] = h * force(stage_index<J>{}, r);
         } else {
-            // The increment sum_i a_ji k_i is formed first and added to y
-            // last, so the small increments are not rounded against |y|.
-            const vec3<V> sr = weighted_sum<J>(T.a[J], s.kr);
-            const vec3<V> sv = weighted_sum<J>(T.a[J], s.kv);
-            s.kr[J] = h * (v + sv);
-            s.kv[J] = h * force(stage_index<J>{}, r + sr);
+            // The increment is formed first and added to r last, so the small
+            // terms are not rounded against |r|.
+            vec3<V> increment = V(N.row_sum[J]) * v;
+            if constexpr (J > 1) increment = increment + weighted_sum<J - 1>(N.a2[J], s.kv);
+            s.kv[J] = h * force(stage_index<J>{}, fma3(h, increment, r));
         }
     }
 
     template <class V>
-    static void finish(vec3<V>& r, vec3<V>& v, const V&, const scratch<V>& s) noexcept {
-        r = r + weighted_sum<T.stages>(T.b, s.kr);
+    static void finish(vec3<V>& r, vec3<V>& v, const V& h, const scratch<V>& s) noexcept {
+        const vec3<V> increment = V(N.b_sum) * v + weighted_sum<T.stages>(N.ba, s.kv);
+        r = fma3(h, increment, r);
         v = v + weighted_sum<T.stages>(T.b, s.kv);
     }
 };
