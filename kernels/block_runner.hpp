@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <type_traits>
 
+#include "attitude_polynomial.hpp"
+#include "attitude_rk.hpp"
+#include "attitude_symplectic.hpp"
 #include "force_models.hpp"
 #include "lane_math.hpp"
 #include "polynomial_step.hpp"
@@ -31,6 +34,34 @@ constexpr auto step_type_for() {
 }
 template <method_id M>
 using step_for = typename decltype(step_type_for<M>())::type;
+
+// The rotational part of the same method (SPEC section 5).
+template <method_id M>
+constexpr auto attitude_step_type_for() {
+    using S = schemes::scheme_of<M>;
+    if constexpr (S::kind == schemes::scheme_kind::runge_kutta)
+        return std::type_identity<attitude_rk<S::data>>{};
+    else if constexpr (S::kind == schemes::scheme_kind::composition)
+        return std::type_identity<attitude_composition<S::data>>{};
+    else if constexpr (S::kind == schemes::scheme_kind::linear)
+        return std::type_identity<attitude_linear<S::passes>>{};
+    else
+        return std::type_identity<attitude_quadratic>{};
+}
+template <method_id M>
+using attitude_step_for = typename decltype(attitude_step_type_for<M>())::type;
+
+// The rotational registers of one batch, for kernels that advance attitude
+// (AttStep = no_attitude: none at all, the kernel is the translational one).
+struct no_attitude {};
+template <class AttStep, class V>
+struct attitude_tile {
+    attitude_batch<V> a;
+    typename AttStep::template scratch<V> s;
+    bool any;  // some alive lane of the batch has attitude
+};
+template <class V>
+struct attitude_tile<no_attitude, V> {};
 
 // The registers of one SIMD batch of lanes while a block runs.
 template <class V>
@@ -111,11 +142,26 @@ inline void accept_step(batch_state<V>& b, const vec3<V>& r1, const vec3<V>& v1,
     b.v = select3(b.alive, v1, b.v);
 }
 
+// After a step with attitude: as accept_step, and a lane with attitude whose
+// new q or omega is not finite is retired too (its whole state kept).
+template <class V, class AttStep>
+inline void accept_coupled_step(batch_state<V>& b, attitude_tile<AttStep, V>& at, const vec3<V>& r1,
+                                const vec3<V>& v1, const quat<V>& q1, const vec3<V>& w1,
+                                const step_block& block) noexcept {
+    lane_health<V> health = check_state(r1, v1, block);
+    health.finite = health.finite && (attitude_finite(q1, w1) || !at.a.has);
+    retire_unhealthy(b, health);
+    b.r = select3(b.alive, r1, b.r);
+    b.v = select3(b.alive, v1, b.v);
+    accept_attitude(at.a, b.alive && at.a.has, q1, w1);
+}
+
 // Batches per tile: as many as keep the tile's state and stage scratch within
 // ~24 KiB of L1 (between 2 and 16).
-template <class Step, class V>
+template <class Step, class V, class AttStep = no_attitude>
 constexpr std::size_t tile_batches() {
-    constexpr std::size_t bytes = sizeof(batch_state<V>) + sizeof(typename Step::template scratch<V>);
+    constexpr std::size_t bytes = sizeof(batch_state<V>) + sizeof(typename Step::template scratch<V>) +
+                                  (std::is_same_v<AttStep, no_attitude> ? 0 : sizeof(attitude_tile<AttStep, V>));
     constexpr std::size_t fit = 24576 / bytes;
     return fit < 2 ? 2 : (fit > 16 ? 16 : fit);
 }
@@ -130,19 +176,34 @@ constexpr std::size_t tile_batches() {
 // so the tiling changes no result.
 // flatten: the stages, the static_for lambdas and the gravity are all inlined
 // into the loops; GCC's inlining limits would otherwise leave calls there.
-template <class Step, int NB, class V>
+//
+// With AttStep (the attitude kernel) every translational stage j is followed
+// by the rotational stage j at the stage's absolute position (the force
+// functor's last_position), in batches that have an attitude lane.
+template <class Step, int NB, class V, class AttStep = no_attitude>
 [[gnu::flatten]] std::size_t run_block(const lane_arrays& la, std::size_t begin, std::size_t end,
                                        const step_block& block) noexcept {
-    constexpr std::size_t W = lane_ops<V>::width;
-    constexpr std::size_t T = tile_batches<Step, V>();
+    using L = lane_ops<V>;
+    constexpr bool with_attitude = !std::is_same_v<AttStep, no_attitude>;
+    constexpr std::size_t W = L::width;
+    constexpr std::size_t T = tile_batches<Step, V, AttStep>();
     batch_state<V> b[T];
     typename Step::template scratch<V> s[T];
+    attitude_tile<AttStep, V> at[T];
+    const torque_model torques{block.mu_central, block.gravity_gradient};
     std::size_t failed = 0;
     for (std::size_t i = begin; i < end; i += T * W) {
         // (A ternary, not std::min: no inline function shared with baseline code.)
         const std::size_t batches = (end - i) / W < T ? (end - i) / W : T;
         bool any = false;
-        for (std::size_t t = 0; t < batches; ++t) any = load_batch(la, i + t * W, block, b[t]) || any;
+        for (std::size_t t = 0; t < batches; ++t) {
+            any = load_batch(la, i + t * W, block, b[t]) || any;
+            if constexpr (with_attitude) {
+                const auto finite = load_attitude(la.attitude, i + t * W, at[t].a);
+                retire_unhealthy(b[t], lane_health<V>{finite, finite || !finite});
+                at[t].any = L::any(b[t].alive && at[t].a.has);
+            }
+        }
         for (std::size_t n = 0; any && n < block.n_steps; ++n) {
             const V h(block.h[n]);
             const stage_bodies* st = block.stages + n * Step::evaluations;
@@ -150,21 +211,41 @@ template <class Step, int NB, class V>
                 for (std::size_t t = 0; t < batches; ++t) {
                     cowell_force<NB, V> force{b[t].a0, st, block.mu_central};
                     Step::template stage<decltype(j)::value>(b[t].r, b[t].v, h, force, s[t]);
+                    if constexpr (with_attitude) {
+                        if (at[t].any)
+                            AttStep::template stage<decltype(j)::value>(force.last_position, at[t].a, h, torques,
+                                                                        at[t].s);
+                    }
                 }
             });
             for (std::size_t t = 0; t < batches; ++t) {
                 vec3<V> r1 = b[t].r;
                 vec3<V> v1 = b[t].v;
                 Step::finish(r1, v1, h, s[t]);
+                if constexpr (with_attitude) {
+                    if (at[t].any) {
+                        quat<V> q1;
+                        vec3<V> w1;
+                        AttStep::finish(at[t].a, h, at[t].s, q1, w1);
+                        accept_coupled_step(b[t], at[t], r1, v1, q1, w1, block);
+                        continue;
+                    }
+                }
                 accept_step(b[t], r1, v1, block);
             }
         }
-        for (std::size_t t = 0; t < batches; ++t) failed += store_batch(la, i + t * W, b[t]);
+        for (std::size_t t = 0; t < batches; ++t) {
+            if constexpr (with_attitude) {
+                if (at[t].any) store_attitude(la.attitude, i + t * W, at[t].a);
+            }
+            failed += store_batch(la, i + t * W, b[t]);
+        }
     }
     return failed;
 }
 
-// The table of one ISA: every method x every third-body count.
+// The table of one ISA: every method x every third-body count, without and
+// with attitude.
 template <class V>
 kernel_table make_kernel_table() noexcept {
     kernel_table table{};
@@ -176,6 +257,10 @@ kernel_table make_kernel_table() noexcept {
         table.run[int(M)][0] = &run_block<Step, 0, V>;
         table.run[int(M)][1] = &run_block<Step, 1, V>;
         table.run[int(M)][2] = &run_block<Step, 2, V>;
+        using AttStep = attitude_step_for<M>;
+        table.run_attitude[int(M)][0] = &run_block<Step, 0, V, AttStep>;
+        table.run_attitude[int(M)][1] = &run_block<Step, 1, V, AttStep>;
+        table.run_attitude[int(M)][2] = &run_block<Step, 2, V, AttStep>;
     });
     return table;
 }

@@ -20,6 +20,15 @@ struct stage_bodies {
     double indirect[max_third_bodies][3];  // mu_b r_b / |r_b|^3, m/s^2
 };
 
+// Views of swarm_state's attitude arrays (SPEC section 5).
+struct attitude_arrays {
+    double* q[4];              // qw, qx, qy, qz (body to inertial)
+    double* omega[3];          // wx, wy, wz (rad/s, body axes)
+    const double* inertia[3];  // I1, I2, I3 (kg m^2); I1 = 0: the lane has no attitude
+    const double* torque[3];   // tau0 (N m, body axes)
+    const double* damping;     // N m s
+};
+
 // Views of the swarm_state arrays (all padded_size() long, 64-byte aligned).
 struct lane_arrays {
     double* x;
@@ -32,6 +41,9 @@ struct lane_arrays {
     const double* ay0;
     const double* az0;
     lane_status* status;
+    // The rotational state; all null when the state has no attitude arrays
+    // (then the attitude kernels are not called).
+    attitude_arrays attitude{};
 };
 
 // A run of steps whose stage data is known in advance: a tile keeps its lanes
@@ -42,6 +54,7 @@ struct step_block {
     std::size_t n_steps;
     double mu_central;           // m^3/s^2
     double impact_radius_sq;     // m^2: a lane closer than this has hit the body
+    bool gravity_gradient;       // attitude lanes feel the gravity-gradient torque
 };
 
 // Advances lanes [begin, end) (multiples of the batch width) through the block.
@@ -52,6 +65,9 @@ using block_kernel = std::size_t (*)(const lane_arrays& lanes, std::size_t begin
 struct kernel_table {
     std::size_t batch_lanes;  // SIMD width in doubles
     block_kernel run[method_count][max_third_bodies + 1];  // [method][third-body count]
+    // The same with the rotational state advanced too (SPEC section 5), for
+    // states with attitude arrays; batches without an attitude lane skip it.
+    block_kernel run_attitude[method_count][max_third_bodies + 1];
 };
 
 // One per ISA, defined in kernels/isa_<name>.cpp.

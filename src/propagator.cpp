@@ -10,11 +10,13 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <sstream>
 #include <vector>
 
+#include "attitude_checks.hpp"
 #include "body_ephemeris.hpp"
 #include "evaluation_times.hpp"
 #include "kernel_dispatch.hpp"
@@ -86,6 +88,35 @@ void check_time_span(const force_model& forces, double t_first, double t_last, c
                           " (TT), outside 1900-2100 where ERFA's Sun and Moon ephemerides are valid");
 }
 
+// Every lane that will be stepped and has attitude must describe a rigid
+// body; otherwise input_error naming the lane (the kernels only check
+// finiteness, and read "I1 != 0" as "has attitude").
+void check_attitude_lanes(const swarm_state& state, const char* origin) {
+    if (!state.has_attitude_arrays()) return;
+    std::array<double, attitude_component_count> v{};
+    for (std::size_t i = 0; i < state.size(); ++i) {
+        if (state.status(i) != lane_status::ok || !state.has_attitude(i)) continue;
+        for (int c = 0; c < attitude_component_count; ++c) v[c] = state.data(static_cast<attitude_component>(c))[i];
+        // Non-finite values are the kernels' to mark (status nonfinite), as for r and v.
+        bool finite = true;
+        for (const double x : v) finite = finite && std::isfinite(x);
+        if (!finite) continue;
+        if (const auto issue = detail::check_attitude(v))
+            throw input_error(std::string(origin) + ": lane " + std::to_string(i) + ": " + issue->column + ": " +
+                              issue->message);
+    }
+}
+
+kernels::attitude_arrays attitude_views(swarm_state& state) {
+    if (!state.has_attitude_arrays()) return {};
+    using a = attitude_component;
+    return {{state.data(a::qw), state.data(a::qx), state.data(a::qy), state.data(a::qz)},
+            {state.data(a::wx), state.data(a::wy), state.data(a::wz)},
+            {state.data(a::I1), state.data(a::I2), state.data(a::I3)},
+            {state.data(a::tx), state.data(a::ty), state.data(a::tz)},
+            state.data(a::damping)};
+}
+
 }  // namespace
 
 struct propagator::impl {
@@ -137,14 +168,17 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     // kernel when it loads them (counted in lanes_failed like later failures).
     propagation_summary summary;
     const int nb = options.forces.third_body_count();
-    const kernels::block_kernel kernel = table->run[static_cast<int>(options.method)][nb];
+    const bool attitude = state.has_attitude_arrays();
+    const kernels::block_kernel kernel = attitude ? table->run_attitude[static_cast<int>(options.method)][nb]
+                                                  : table->run[static_cast<int>(options.method)][nb];
     const std::size_t evals = fractions.size();
 
     kernels::lane_arrays lanes{state.data(component::x),   state.data(component::y),
                                state.data(component::z),   state.data(component::vx),
                                state.data(component::vy),  state.data(component::vz),
                                state.data(component::ax0), state.data(component::ay0),
-                               state.data(component::az0), state.status_data()};
+                               state.data(component::az0), state.status_data(),
+                               attitude_views(state)};
     const std::size_t padded = state.padded_size();
     const std::size_t tiles = (padded + tile_lanes - 1) / tile_lanes;
 
@@ -163,8 +197,12 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
             for (std::size_t e = 0; e < evals; ++e)
                 stages[k * evals + e] = bodies_at(options.forces, *ephemeris, t + fractions[e] * h[k]);
         }
-        const kernels::step_block block{stages.data(), h.data(), n, constants::mu_earth,
-                                        constants::earth_mean_radius * constants::earth_mean_radius};
+        const kernels::step_block block{stages.data(),
+                                        h.data(),
+                                        n,
+                                        constants::mu_earth,
+                                        constants::earth_mean_radius * constants::earth_mean_radius,
+                                        options.gravity_gradient};
         auto run_tiles = [&](const tbb::blocked_range<std::size_t>& range) {
             std::size_t local = 0;
             for (std::size_t tile = range.begin(); tile != range.end(); ++tile) {
@@ -189,6 +227,7 @@ propagation_summary propagator::step(swarm_state& state, double t, double h) con
     if (!std::isfinite(h) || h == 0.0)
         throw input_error("step: step h = " + number_text(h) + " must be finite and non-zero");
     check_time_span(m_impl->options.forces, t, t + h, "step");
+    check_attitude_lanes(state, "step");
     return m_impl->run(state, 1, [t](std::size_t) { return t; }, [h](std::size_t) { return h; });
 }
 
@@ -215,6 +254,7 @@ propagation_summary propagator::propagate(swarm_state& state, double t0, double 
     if (count == 0) count = 1;
     const double t_end = t0 + duration;
     check_time_span(m_impl->options.forces, t0, t_end, "propagate");
+    check_attitude_lanes(state, "propagate");
     auto t_of = [=](std::size_t k) { return t0 + double(k) * step; };
     auto h_of = [=](std::size_t k) { return k + 1 == count ? t_end - t_of(k) : step; };
     return m_impl->run(state, count, t_of, h_of);

@@ -2,8 +2,14 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cmath>
 #include <cstring>
+#include <string>
+#include <array>
 #include <new>
+
+#include "attitude_checks.hpp"
+#include "swarmprop/errors.hpp"
 
 namespace swarmprop {
 
@@ -43,6 +49,10 @@ swarm_state::swarm_state(const swarm_state& other) {
     if (m_padded == 0) return;
     std::memcpy(m_data, other.m_data, sizeof(double) * component_count * m_padded);
     std::memcpy(m_status, other.m_status, m_padded);
+    if (other.m_attitude != nullptr) {
+        enable_attitude();
+        std::memcpy(m_attitude, other.m_attitude, sizeof(double) * attitude_component_count * m_padded);
+    }
 }
 
 swarm_state& swarm_state::operator=(const swarm_state& other) {
@@ -54,10 +64,15 @@ swarm_state& swarm_state::operator=(const swarm_state& other) {
 }
 
 swarm_state::swarm_state(swarm_state&& other) noexcept
-    : m_size(other.m_size), m_padded(other.m_padded), m_data(other.m_data), m_status(other.m_status) {
+    : m_size(other.m_size),
+      m_padded(other.m_padded),
+      m_data(other.m_data),
+      m_status(other.m_status),
+      m_attitude(other.m_attitude) {
     other.m_size = other.m_padded = 0;
     other.m_data = nullptr;
     other.m_status = nullptr;
+    other.m_attitude = nullptr;
 }
 
 swarm_state& swarm_state::operator=(swarm_state&& other) noexcept {
@@ -65,12 +80,14 @@ swarm_state& swarm_state::operator=(swarm_state&& other) noexcept {
     std::swap(m_padded, other.m_padded);
     std::swap(m_data, other.m_data);
     std::swap(m_status, other.m_status);
+    std::swap(m_attitude, other.m_attitude);
     return *this;
 }
 
 swarm_state::~swarm_state() {
     std::free(m_data);
     std::free(m_status);
+    std::free(m_attitude);
 }
 
 void swarm_state::allocate(std::size_t lanes) {
@@ -89,6 +106,8 @@ void swarm_state::allocate(std::size_t lanes) {
     }
     std::free(m_data);
     std::free(m_status);
+    std::free(m_attitude);
+    m_attitude = nullptr;
     m_data = data;
     m_status = status;
     m_size = lanes;
@@ -103,7 +122,73 @@ void swarm_state::fill_padding() noexcept {
         data(component::vy)[i] = pad_speed;
         m_status[i] = lane_status::padding;
     }
+    fill_no_attitude(m_size, m_padded);
 }
+
+// Lanes [first, last) without attitude: q = identity, everything else 0.
+void swarm_state::fill_no_attitude(std::size_t first, std::size_t last) noexcept {
+    if (m_attitude == nullptr) return;
+    for (int c = 0; c < attitude_component_count; ++c) {
+        const double value = c == attitude_index(attitude_component::qw) ? 1.0 : 0.0;
+        std::fill(m_attitude + c * m_padded + first, m_attitude + c * m_padded + last, value);
+    }
+}
+
+void swarm_state::enable_attitude() {
+    if (m_attitude != nullptr || m_padded == 0) {
+        if (m_attitude == nullptr) m_attitude = static_cast<double*>(aligned_bytes(alignment_bytes));
+        return;
+    }
+    m_attitude = static_cast<double*>(aligned_bytes(sizeof(double) * attitude_component_count * m_padded));
+    fill_no_attitude(0, m_padded);
+}
+
+bool swarm_state::has_attitude(std::size_t i) const noexcept {
+    if (m_attitude == nullptr) return false;
+    return data(attitude_component::I1)[i] != 0.0 || data(attitude_component::I2)[i] != 0.0 ||
+           data(attitude_component::I3)[i] != 0.0;
+}
+
+rigid_body_state swarm_state::attitude(std::size_t i) const noexcept {
+    rigid_body_state b;
+    if (!has_attitude(i)) return b;
+    auto at = [&](attitude_component c) { return data(c)[i]; };
+    using a = attitude_component;
+    b.orientation = Eigen::Quaterniond(at(a::qw), at(a::qx), at(a::qy), at(a::qz));
+    b.angular_velocity = {at(a::wx), at(a::wy), at(a::wz)};
+    b.inertia = {at(a::I1), at(a::I2), at(a::I3)};
+    b.torque = {at(a::tx), at(a::ty), at(a::tz)};
+    b.damping = at(a::damping);
+    return b;
+}
+
+void swarm_state::set_attitude(std::size_t i, const rigid_body_state& b) {
+    const Eigen::Quaterniond& q = b.orientation;
+    std::array<double, attitude_component_count> v{q.w(),
+                                                   q.x(),
+                                                   q.y(),
+                                                   q.z(),
+                                                   b.angular_velocity.x(),
+                                                   b.angular_velocity.y(),
+                                                   b.angular_velocity.z(),
+                                                   b.inertia.x(),
+                                                   b.inertia.y(),
+                                                   b.inertia.z(),
+                                                   b.torque.x(),
+                                                   b.torque.y(),
+                                                   b.torque.z(),
+                                                   b.damping};
+    if (i >= m_size) throw input_error("set_attitude: lane " + std::to_string(i) + " of " + std::to_string(m_size));
+    if (const auto issue = detail::check_attitude(v)) {
+        throw input_error("set_attitude(lane " + std::to_string(i) + "): " + issue->column + ": " + issue->message);
+    }
+    const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+    for (int c = 0; c < 4; ++c) v[c] /= norm;
+    enable_attitude();
+    for (int c = 0; c < attitude_component_count; ++c) m_attitude[c * m_padded + i] = v[c];
+}
+
+void swarm_state::clear_attitude(std::size_t i) noexcept { fill_no_attitude(i, i + 1); }
 
 void swarm_state::resize(std::size_t lanes) {
     swarm_state next(lanes);
@@ -111,6 +196,11 @@ void swarm_state::resize(std::size_t lanes) {
     for (int c = 0; c < component_count; ++c)
         std::copy_n(data(static_cast<component>(c)), keep, next.data(static_cast<component>(c)));
     std::copy_n(m_status, keep, next.m_status);
+    if (m_attitude != nullptr) {
+        next.enable_attitude();
+        for (int c = 0; c < attitude_component_count; ++c)
+            std::copy_n(m_attitude + c * m_padded, keep, next.m_attitude + c * next.m_padded);
+    }
     *this = std::move(next);
 }
 
@@ -145,7 +235,8 @@ void swarm_state::set_lane(std::size_t i, const Eigen::Vector3d& r, const Eigen:
 }
 
 std::size_t swarm_state::bytes() const noexcept {
-    return m_padded * (sizeof(double) * component_count + sizeof(lane_status));
+    const std::size_t attitude = m_attitude != nullptr ? sizeof(double) * attitude_component_count : 0;
+    return m_padded * (sizeof(double) * component_count + sizeof(lane_status) + attitude);
 }
 
 }  // namespace swarmprop

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "convergence.hpp"
 #include "population.hpp"
 #include "swarmprop/constants.hpp"
 #include "swarmprop/kepler.hpp"
@@ -15,11 +16,6 @@
 using namespace swarmprop;
 
 namespace {
-
-struct error_point {
-    double h;
-    double error;  // position error relative to the semi-major axis
-};
 
 // Position error after 1.37 revolutions of an e = 0.05 orbit with n equal steps.
 // Not a whole number of revolutions: after exactly one period, error terms that
@@ -33,37 +29,14 @@ double one_orbit_error(method_id m, int n) {
     return (c.state.position(0) - exact.r).norm() / el.a;
 }
 
-// Least-squares slope of log(error) against log(h) over the three smallest
-// steps whose error stands clear of rounding. Rounding leaves a floor of
-// ~1e-14..1e-13 here (measured), growing slowly with the number of steps n, so
-// points below max(3e-13, 1e-16 n) are not used. The smallest steps are used
-// because high orders approach their asymptotic rate late (DOPRI5's small
-// fifth-order error constant is overtaken by the sixth-order term down to
-// errors of ~1e-9).
+// Rounding leaves a floor of ~1e-14..1e-13 here (measured), growing slowly
+// with the number of steps n, so points below max(3e-13, 1e-16 n) are not
+// used. The smallest steps are used because high orders approach their
+// asymptotic rate late (DOPRI5's small fifth-order error constant is overtaken
+// by the sixth-order term down to errors of ~1e-9).
 double measured_order(method_id m) {
-    std::vector<error_point> pts;
-    for (int k = 0; k <= 40; ++k) {
-        const int n = int(std::lround(8.0 * std::pow(2.0, k / 2.0)));
-        if (n > (1 << 20)) break;
-        const double err = one_orbit_error(m, n);
-        if (err < std::max(3e-13, 1e-16 * n)) break;
-        pts.push_back({1.0 / n, err});
-    }
-    INFO("points above the rounding floor: " << pts.size());
-    REQUIRE(pts.size() >= 3);
-    pts.erase(pts.begin(), pts.end() - 3);
-    INFO("smallest error used: " << pts.back().error);
-    CHECK(pts.back().error < 1e-3);  // well into the asymptotic range
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (const auto& p : pts) {
-        const double x = std::log(p.h), y = std::log(p.error);
-        sx += x;
-        sy += y;
-        sxx += x * x;
-        sxy += x * y;
-    }
-    const double k = double(pts.size());
-    return (k * sxy - sx * sy) / (k * sxx - sx * sx);
+    return test::measured_order([m](int n) { return one_orbit_error(m, n); },
+                                [](int n) { return std::max(3e-13, 1e-16 * n); });
 }
 
 }  // namespace

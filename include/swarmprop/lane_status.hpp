@@ -24,4 +24,11 @@ SWARMPROP_API const char* lane_status_name(lane_status s) noexcept;
 enum class component : int { x, y, z, vx, vy, vz, ax0, ay0, az0 };
 inline constexpr int component_count = 9;
 
+// The optional per-lane rotational state (SPEC section 5): orientation q
+// (unit quaternion, scalar first, body to inertial), angular velocity w in the
+// body's principal axes (rad/s), principal moments I1..I3 (kg m^2), constant
+// body-frame torque t (tau0, N m) and the gravity-gradient damping (N m s).
+enum class attitude_component : int { qw, qx, qy, qz, wx, wy, wz, I1, I2, I3, tx, ty, tz, damping };
+inline constexpr int attitude_component_count = 14;
+
 }  // namespace swarmprop

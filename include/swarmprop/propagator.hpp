@@ -23,6 +23,9 @@ struct propagator_options {
     unsigned threads = 0;
     // Lanes per TBB task (rounded up to the padding); results never depend on it.
     std::size_t tile_lanes = 1024;
+    // Lanes with attitude (SPEC section 5) feel the central body's
+    // gravity-gradient torque and its damping; off: only their constant tau0.
+    bool gravity_gradient = true;
 };
 
 struct propagation_summary {
@@ -44,6 +47,11 @@ public:
     // concurrency, which respects the process's CPU affinity, for 0).
     unsigned thread_count() const noexcept;
 
+    // Lanes with attitude (swarm_state::has_attitude) have their orientation
+    // and angular velocity advanced together with the orbit by the same
+    // method. Both calls throw input_error, before touching any lane, when a
+    // lane with status ok has an attitude that set_attitude would refuse.
+    //
     // Advances every lane with status ok from time t (seconds since the epoch)
     // to t + h. h may differ from call to call (the technote's frame steps);
     // it must be finite and non-zero (negative integrates backwards).

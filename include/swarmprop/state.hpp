@@ -7,9 +7,16 @@
 //
 // Units: metres, metres per second, metres per second squared. Frame: centred
 // on the central body (Earth), non-rotating, axes of the ICRF/J2000 equator.
+//
+// Optional rotational state (SPEC section 5): one more array per
+// attitude_component, allocated only when some lane has attitude
+// (enable_attitude, set_attitude); a state without them costs nothing extra.
+// In such a state a lane has attitude when its moments of inertia are
+// non-zero; the others hold q = (1,0,0,0) and zeros and are not rotated.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -19,6 +26,20 @@
 #include "swarmprop/lane_status.hpp"
 
 namespace swarmprop {
+
+// A quaternion is accepted as unit when | |q| - 1 | <= this; it is then
+// normalised (set_attitude, the CSV reader). The propagator refuses lanes
+// beyond it.
+inline constexpr double unit_quaternion_tolerance = 1e-6;
+
+// The rotational state of one lane.
+struct rigid_body_state {
+    Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body to inertial
+    Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();        // rad/s, body principal axes
+    Eigen::Vector3d inertia = Eigen::Vector3d::Zero();                 // principal moments, kg m^2
+    Eigen::Vector3d torque = Eigen::Vector3d::Zero();                  // tau0, N m, body axes
+    double damping = 0.0;  // gravity-gradient damping d, N m s: torque -d omega
+};
 
 class SWARMPROP_API swarm_state {
 public:
@@ -63,15 +84,42 @@ public:
     // Bytes held by all arrays (including padding), for memory budgets.
     std::size_t bytes() const noexcept;
 
+    // --- rotational state ---
+    bool has_attitude_arrays() const noexcept { return m_attitude != nullptr; }
+    // Allocates the attitude arrays (no lane has attitude yet); no-op if there.
+    void enable_attitude();
+    // The arrays (padded_size() elements); only when has_attitude_arrays().
+    double* data(attitude_component c) noexcept { return m_attitude + attitude_index(c) * m_padded; }
+    const double* data(attitude_component c) const noexcept {
+        return m_attitude + attitude_index(c) * m_padded;
+    }
+    std::span<double> values(attitude_component c) noexcept { return {data(c), m_size}; }
+    std::span<const double> values(attitude_component c) const noexcept { return {data(c), m_size}; }
+    // Whether lane carries attitude (arrays present and a non-zero moment).
+    bool has_attitude(std::size_t lane) const noexcept;
+    // The lane's rotational state (identity and zeros for a lane without).
+    rigid_body_state attitude(std::size_t lane) const noexcept;
+    // Gives the lane attitude (allocating the arrays if needed), with the
+    // quaternion normalised. Throws input_error naming the lane and the value
+    // for a non-finite value, a quaternion more than unit_quaternion_tolerance
+    // from unit length, moments that are not positive or violate the triangle
+    // inequality, or a negative damping.
+    void set_attitude(std::size_t lane, const rigid_body_state& body);
+    // Takes the attitude away from a lane (it is then not rotated).
+    void clear_attitude(std::size_t lane) noexcept;
+
 private:
     static constexpr int index(component c) noexcept { return static_cast<int>(c); }
+    static constexpr int attitude_index(attitude_component c) noexcept { return static_cast<int>(c); }
     void allocate(std::size_t lanes);
     void fill_padding() noexcept;
+    void fill_no_attitude(std::size_t first, std::size_t last) noexcept;
 
     std::size_t m_size = 0;
     std::size_t m_padded = 0;
     double* m_data = nullptr;  // component_count * m_padded doubles
     lane_status* m_status = nullptr;
+    double* m_attitude = nullptr;  // attitude_component_count * m_padded doubles, or null
 };
 
 }  // namespace swarmprop

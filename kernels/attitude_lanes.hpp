@@ -1,0 +1,77 @@
+// The rotational state of one SIMD batch while a block runs: loading it from
+// swarm_state's attitude arrays, checking it, accepting a step, storing it.
+// A lane has attitude when its I1 is non-zero (the propagator has checked
+// that such lanes have valid moments). Lanes without attitude in a batch that
+// has some are computed with harmless stand-in moments and never stored over.
+#pragma once
+
+#include "attitude_math.hpp"
+
+namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
+
+template <class V>
+struct attitude_batch {
+    quat<V> q;
+    vec3<V> omega;
+    rigid_body<V> body;
+    typename lane_ops<V>::mask has;  // the lane carries attitude
+};
+
+template <class V>
+inline V finite_probe(const V& sum) noexcept {
+    return sum - sum;  // 0 for finite, NaN for NaN and +-inf
+}
+
+// Whether q and omega are finite, per lane.
+template <class V>
+inline typename lane_ops<V>::mask attitude_finite(const quat<V>& q, const vec3<V>& w) noexcept {
+    const V sum = ((q.w + q.x) + (q.y + q.z)) + ((w.x + w.y) + w.z);
+    return finite_probe(sum) == V(0.0);
+}
+
+// Loads batch i. Returns the lanes whose attitude data is all finite (true for
+// lanes without attitude); `a.has` says which lanes have attitude at all.
+template <class V>
+inline typename lane_ops<V>::mask load_attitude(const attitude_arrays& aa, std::size_t i,
+                                                attitude_batch<V>& a) noexcept {
+    using L = lane_ops<V>;
+    a.q = {L::load(aa.q[0] + i), L::load(aa.q[1] + i), L::load(aa.q[2] + i), L::load(aa.q[3] + i)};
+    a.omega = load3<V>(aa.omega[0], aa.omega[1], aa.omega[2], i);
+    const vec3<V> inertia = load3<V>(aa.inertia[0], aa.inertia[1], aa.inertia[2], i);
+    const vec3<V> torque = load3<V>(aa.torque[0], aa.torque[1], aa.torque[2], i);
+    const V damping = L::load(aa.damping + i);
+    a.has = inertia.x != V(0.0);
+    const V data_sum = ((inertia.x + inertia.y) + (inertia.z + damping)) + ((torque.x + torque.y) + torque.z);
+    const auto finite = attitude_finite(a.q, a.omega) && finite_probe(data_sum) == V(0.0);
+    // Stand-ins for lanes without attitude: a unit sphere with no torque.
+    const vec3<V> one{V(1.0), V(1.0), V(1.0)};
+    const vec3<V> zero{V(0.0), V(0.0), V(0.0)};
+    a.body.inertia = select3(a.has, inertia, one);
+    a.body.inv_inertia = {V(1.0) / a.body.inertia.x, V(1.0) / a.body.inertia.y, V(1.0) / a.body.inertia.z};
+    a.body.torque = select3(a.has, torque, zero);
+    a.body.damping = L::select(a.has, damping, V(0.0));
+    return finite || !a.has;
+}
+
+template <class V>
+inline void store_attitude(const attitude_arrays& aa, std::size_t i, const attitude_batch<V>& a) noexcept {
+    using L = lane_ops<V>;
+    L::store(aa.q[0] + i, a.q.w);
+    L::store(aa.q[1] + i, a.q.x);
+    L::store(aa.q[2] + i, a.q.y);
+    L::store(aa.q[3] + i, a.q.z);
+    store3(aa.omega[0], aa.omega[1], aa.omega[2], i, a.omega);
+}
+
+// Takes the new rotational state for the lanes in `accept` (alive, with
+// attitude); the others keep theirs bit for bit.
+template <class V>
+inline void accept_attitude(attitude_batch<V>& a, const typename lane_ops<V>::mask& accept, const quat<V>& q1,
+                            const vec3<V>& w1) noexcept {
+    using L = lane_ops<V>;
+    a.q = {L::select(accept, q1.w, a.q.w), L::select(accept, q1.x, a.q.x), L::select(accept, q1.y, a.q.y),
+           L::select(accept, q1.z, a.q.z)};
+    a.omega = select3(accept, w1, a.omega);
+}
+
+}  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS
