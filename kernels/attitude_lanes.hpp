@@ -48,6 +48,9 @@ inline typename lane_ops<V>::mask load_attitude(const attitude_arrays& aa, std::
     const vec3<V> zero{V(0.0), V(0.0), V(0.0)};
     a.body.inertia = select3(a.has, inertia, one);
     a.body.inv_inertia = {V(1.0) / a.body.inertia.x, V(1.0) / a.body.inertia.y, V(1.0) / a.body.inertia.z};
+    const vec3<V>& m = a.body.inertia;
+    a.body.cyclic_ratio = {m.z / m.y, m.x / m.z, m.y / m.x};
+    a.body.cyclic_ratio_inv = {m.y / m.z, m.z / m.x, m.x / m.y};
     a.body.torque = select3(a.has, torque, zero);
     a.body.damping = L::select(a.has, damping, V(0.0));
     return finite || !a.has;

@@ -117,6 +117,10 @@ struct rigid_body {
     vec3<V> inv_inertia;  // 1/I
     vec3<V> torque;       // tau0, body axes (N m)
     V damping;            // gravity-gradient damping d (N m s): tau_d = -d omega
+    // I_{i+2}/I_{i+1} and its inverse for i = 1, 2, 3 (cyclic): the splitting
+    // of attitude_symplectic.hpp rotates omega, not L = I omega, so that no
+    // I (1/I) round trip per step biases omega.
+    vec3<V> cyclic_ratio, cyclic_ratio_inv;
 };
 
 // What the torque depends on besides the lane: the central body's GM and

@@ -6,7 +6,7 @@
 //   H = T1 + T2 + T3 + V,  T_i = L_i^2 / (2 I_i),
 //   V(r, q) = (mu / 2|r|^3) (3 s.(I s) - tr I)   (MacCullagh), s = r_b/|r|,
 // whose torque is (3 mu/|r|^3) s x (I s). Each piece has an exact flow:
-//   T_i: rotation about body axis i by phi = (L_i/I_i) dt: q <- q exp(phi e_i),
+//   T_i: rotation about body axis i by phi = omega_i dt: q <- q exp(phi e_i),
 //        L <- Rot(e_i, -phi) L  (L_i and |L| unchanged);
 //   V:   q fixed, L <- L + dt tau(r, q)   (the kick, at the kick's position r).
 // The base step of length tau is the nested Strang splitting
@@ -24,7 +24,9 @@
 // no potential's gradient) and the damping -d omega. Both go into the kick,
 // L_i <- (L_i (1 - k dt/2) + dt c_i) / (1 + k dt/2), k = d/I_i, c = tau_gg + tau0
 // (the implicit midpoint rule of L' = c - k L: symmetric, so the compositions
-// keep their order). Also not part of the symplectic structure: the orbit does
+// keep their order). The flows are applied to omega = L/I (for T_i:
+// omega_a <- c omega_a + s (I_b/I_a) omega_b, omega_b <- c omega_b - s (I_a/I_b) omega_a),
+// the same maps in other coordinates. Also not part of the symplectic structure: the orbit does
 // not feel -dV/dr (the torque's back-reaction, ~|I|/(m r^2) ~ 1e-12 of gravity).
 #pragma once
 
@@ -51,36 +53,40 @@ struct attitude_composition {
     template <class V>
     struct scratch {
         quat<V> q;
-        vec3<V> L;  // body angular momentum between the flows
+        vec3<V> omega;  // between the flows
     };
 
     // T_axis(dt): the exact flow of L_axis^2/(2 I_axis).
     template <int Axis, class V>
     static void rotate_about_axis(const attitude_batch<V>& a, const V& dt, scratch<V>& s) noexcept {
         using L = lane_ops<V>;
-        const V phi = axis_component<Axis>(s.L) * axis_component<Axis>(a.body.inv_inertia) * dt;
+        const V phi = axis_component<Axis>(s.omega) * dt;
         const sin_cos<V> half = lane_sincos(V(0.5) * phi);
         // q exp(phi e_axis), exp(phi e_axis) = (cos(phi/2), sin(phi/2) e_axis)
         const quat<V> e{half.c, Axis == 0 ? half.s : V(0.0), Axis == 1 ? half.s : V(0.0),
                         Axis == 2 ? half.s : V(0.0)};
         s.q = s.q * e;
-        // Rot(e_axis, -phi) on the other two components (a, b) = (axis+1, axis+2).
-        const V c = L::fma(V(-2.0) * half.s, half.s, V(1.0));  // cos phi
-        const V sn = V(2.0) * half.s * half.c;                  // sin phi
-        V& la = axis_component<(Axis + 1) % 3>(s.L);
-        V& lb = axis_component<(Axis + 2) % 3>(s.L);
-        const V na = L::fma(c, la, sn * lb);
-        const V nb = L::fma(c, lb, -(sn * la));
-        la = na;
-        lb = nb;
+        // Rot(e_axis, -phi) on L's other two components (a, b) = (axis+1, axis+2),
+        // written for omega and as increments, with cos phi - 1 = -2 sin^2(phi/2):
+        // a rounded cos phi (~1 - phi^2/2) would scale omega by a biased factor
+        // at every rotation.
+        const V sn = V(2.0) * half.s * half.c;     // sin phi
+        const V cm1 = V(-2.0) * half.s * half.s;  // cos phi - 1
+        V& wa = axis_component<(Axis + 1) % 3>(s.omega);
+        V& wb = axis_component<(Axis + 2) % 3>(s.omega);
+        const V na = wa + L::fma(cm1, wa, sn * axis_component<Axis>(a.body.cyclic_ratio) * wb);
+        const V nb = wb + L::fma(cm1, wb, -(sn * axis_component<Axis>(a.body.cyclic_ratio_inv) * wa));
+        wa = na;
+        wb = nb;
     }
 
-    // V(dt) with tau0 and the damping: q fixed, L kicked by the torque at r.
+    // V(dt) with tau0 and the damping: q fixed, L kicked by the torque at r
+    // (omega by the torque over I).
     template <class V>
     static void kick(const vec3<V>& r, const attitude_batch<V>& a, const V& dt, const torque_model& m,
                      scratch<V>& s) noexcept {
         if (!m.gravity_gradient) {
-            s.L = fma3(dt, a.body.torque, s.L);
+            s.omega = fma3(dt, hadamard(a.body.inv_inertia, a.body.torque), s.omega);
             return;
         }
         using L = lane_ops<V>;
@@ -88,9 +94,12 @@ struct attitude_composition {
         const V r2 = norm2(r);
         const V k = V(3.0 * m.mu) / (r2 * r2 * L::sqrt(r2));
         const vec3<V> c = fma3(k, cross(rb, hadamard(a.body.inertia, rb)), a.body.torque);
-        const vec3<V> half_kdt = (V(0.5) * dt * a.body.damping) * a.body.inv_inertia;
-        const vec3<V> num = fma3(dt, c, s.L + hadamard(V(-1.0) * half_kdt, s.L));
-        s.L = {num.x / (V(1.0) + half_kdt.x), num.y / (V(1.0) + half_kdt.y), num.z / (V(1.0) + half_kdt.z)};
+        // The implicit midpoint step as an increment: omega' = omega + (dt c/I - 2x omega)/(1 + x),
+        // x = k dt/2. (Dividing omega (1 - x) + dt c/I by the rounded 1 + x
+        // would damp by a slightly wrong factor, the same at every kick.)
+        const vec3<V> x = (V(0.5) * dt * a.body.damping) * a.body.inv_inertia;
+        const vec3<V> num = fma3(dt, hadamard(a.body.inv_inertia, c), hadamard(V(-2.0) * x, s.omega));
+        s.omega = s.omega + vec3<V>{num.x / (V(1.0) + x.x), num.y / (V(1.0) + x.y), num.z / (V(1.0) + x.z)};
     }
 
     // Stage K: the rest of substep K-1 (T3, T2 halves), T1 (merged halves of
@@ -101,7 +110,7 @@ struct attitude_composition {
         constexpr double w = C.w[K];
         if constexpr (K == 0) {
             s.q = a.q;
-            s.L = hadamard(a.body.inertia, a.omega);
+            s.omega = a.omega;
             rotate_about_axis<0>(a, V(0.5 * w) * h, s);
         } else {
             constexpr double w_prev = C.w[K - 1];
@@ -114,7 +123,7 @@ struct attitude_composition {
         kick(r_stage, a, V(w) * h, m, s);
     }
 
-    // The end of the last substep (T3, T2, T1 halves); omega = L / I.
+    // The end of the last substep (T3, T2, T1 halves).
     template <class V>
     static void finish(const attitude_batch<V>& a, const V& h, scratch<V>& s, quat<V>& q1,
                        vec3<V>& omega1) noexcept {
@@ -123,7 +132,7 @@ struct attitude_composition {
         rotate_about_axis<1>(a, half, s);
         rotate_about_axis<0>(a, half, s);
         q1 = normalised(s.q);
-        omega1 = hadamard(a.body.inv_inertia, s.L);
+        omega1 = s.omega;
     }
 };
 
