@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "population.hpp"
 #include "swarmprop/constants.hpp"
 #include "swarmprop/kepler.hpp"
 #include "swarmprop/propagator.hpp"
@@ -51,6 +52,31 @@ inline double kinetic_energy(const rigid_body_state& b) {
 }
 inline Eigen::Vector3d inertial_angular_momentum(const rigid_body_state& b) {
     return b.orientation.normalized() * b.inertia.cwiseProduct(b.angular_velocity);
+}
+
+}  // namespace swarmprop::test
+
+namespace swarmprop::test {
+
+// Gives every lane i with i % 3 != 1 a reproducible tumbling rigid body (some
+// with tau0 and damping); lanes i % 3 == 1 stay without attitude.
+inline void add_bodies(swarm_state& s, std::uint64_t seed = 7) {
+    splitmix64 rng{seed};
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (i % 3 == 1) continue;
+        rigid_body_state b;
+        b.orientation = Eigen::Quaterniond(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1),
+                                           rng.uniform(-1, 1))
+                            .normalized();
+        const double i1 = rng.uniform(10, 100), i2 = rng.uniform(10, 100);
+        b.inertia = {i1, i2, rng.uniform(std::abs(i1 - i2), i1 + i2)};
+        b.angular_velocity = {rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)};
+        if (i % 4 == 0) {
+            b.torque = {rng.uniform(-1e-4, 1e-4), rng.uniform(-1e-4, 1e-4), rng.uniform(-1e-4, 1e-4)};
+            b.damping = rng.uniform(0.0, 0.1);
+        }
+        s.set_attitude(i, b);
+    }
 }
 
 }  // namespace swarmprop::test
