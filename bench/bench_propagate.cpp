@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "propagation_loop.hpp"
 #include "swarmprop/constants.hpp"
 #include "swarmprop/kepler.hpp"
 #include "swarmprop/propagator.hpp"
@@ -32,31 +33,12 @@ void bm_propagate(benchmark::State& bs) {
     const auto m = static_cast<method_id>(bs.range(0));
     const auto n = static_cast<std::size_t>(bs.range(1));
     const auto which = static_cast<isa>(bs.range(3));
-    if (!isa_supported(which)) {
-        bs.SkipWithError("ISA not supported here");
-        return;
-    }
     propagator_options opt;
-    opt.method = m;
-    opt.threads = unsigned(bs.range(2));
-    opt.kernel_isa = which;
-    opt.forces.moon = opt.forces.sun = bs.range(4) != 0;
+    if (!bench::options_for(bs, m, which, unsigned(bs.range(2)), bs.range(4) != 0, opt)) return;
     const propagator prop(opt);
     swarm_state s = circular_population(n);
-    // 640 steps = 10 blocks per call: a one-block call also measures waking the
-    // TBB workers (1 ms here), which a real run pays once.
-    const std::size_t steps = 640;
-    double t = 0.0;
-    for (auto _ : bs) {
-        prop.propagate(s, t, 10.0 * steps, 10.0);
-        t += 10.0 * steps;
-        benchmark::DoNotOptimize(s.data(component::x));
-    }
-    const double object_steps = double(n) * double(steps) * double(bs.iterations());
+    const double object_steps = bench::time_propagation(bs, prop, s);
     bs.counters["object_steps_per_s"] = benchmark::Counter(object_steps, benchmark::Counter::kIsRate);
-    // Seconds per object-step, printed with an SI prefix (e.g. "2.5n" = 2.5 ns).
-    bs.counters["time_per_object_step"] =
-        benchmark::Counter(object_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
     bs.counters["evals_per_s"] = benchmark::Counter(object_steps * method(m).evaluations_per_step,
                                                     benchmark::Counter::kIsRate);
     bs.SetLabel(std::string(method(m).name) + " " + std::string(isa_name(which)) +

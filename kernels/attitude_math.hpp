@@ -49,6 +49,9 @@ inline quat<V> operator*(const quat<V>& a, const quat<V>& b) noexcept {
 }
 
 // q / |q|: the renormalisation after every step (rounding makes |q| drift).
+// (One Newton step for 1/sqrt(|q|^2) from 1 would save the square root and
+// the division, but rounds 1.5 - |q|^2/2 with a bias at 1 - 1 ulp, measured as
+// a slow drift of SY6's Jacobi integral in tests/test_attitude_gravity_gradient.cpp.)
 template <class V>
 inline quat<V> normalised(const quat<V>& q) noexcept {
     using L = lane_ops<V>;

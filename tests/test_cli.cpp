@@ -506,3 +506,59 @@ TEST_CASE("cli: a symbolic link as output is refused and left alone", "[cli]") {
     CHECK(fs::is_symlink(dir / "link.csv"));
     CHECK(read_text(dir / "real.csv") == "precious\n");
 }
+
+TEST_CASE("cli: objects with attitude columns are rotated and written with them", "[cli][attitude]") {
+    const fs::path dir = scratch_dir("attitude");
+    // sat-1 tumbles; sat-2 has no attitude (empty fields); sat-3 is an
+    // asymmetric top with a constant torque and damping.
+    const std::string input =
+        "id,x,y,z,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz,I1,I2,I3,tx,ty,tz,damping\n"
+        "sat-1,7000000,0,0,0,7546,0,1,0,0,0,0.01,0.02,-0.03,10,20,25,0,0,0,0\n"
+        "sat-2,0,7100000,0,-7490,0,0,,,,,,,,,,,,,,\n"
+        "sat-3,0,0,7200000,7440,0,0,0.5,0.5,0.5,0.5,0.001,0,0.002,100,120,40,1e-4,0,0,0.5\n";
+    write_text(dir / "in.csv", input);
+    const auto args = with(propagate_args("in.csv", "out.csv"), "--duration", "600");
+    const run_result on = run_cli(dir, args);
+    INFO(on.err);
+    REQUIRE(on.exit_code == 0);
+    CHECK(summary_value(on.out, "attitude") == "2 objects (gravity-gradient torque on)");
+    const std::string out_on = read_text(dir / "out.csv");
+    const run_result off = run_cli(dir, with(args, "--gravity-gradient", "off"));
+    REQUIRE(off.exit_code == 0);
+    CHECK(summary_value(off.out, "attitude") == "2 objects (gravity-gradient torque off)");
+    const std::string out_off = read_text(dir / "out.csv");
+    CHECK(out_on != out_off);
+
+    // The output is what the library gives for the same table.
+    const object_table table = parse_objects_csv(input, "in.csv");
+    for (const bool gg : {true, false}) {
+        object_table t = parse_objects_csv(input, "in.csv");
+        propagator_options opt;
+        opt.method = method_id::rk4;
+        opt.threads = 1;
+        opt.gravity_gradient = gg;
+        propagator(opt).propagate(t.state, 0.0, 600.0, 10.0);
+        CHECK(format_objects_csv(t.ids, t.state) == (gg ? out_on : out_off));
+    }
+    const std::vector<std::string> lines = lines_of(out_on);
+    REQUIRE(lines.size() == 4);
+    CHECK(lines[0] == "id,x,y,z,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz,I1,I2,I3,tx,ty,tz,damping,status");
+    CHECK_THAT(lines[2], Contains(",,,,,,,,,,,,,,ok"));  // sat-2: still no attitude
+    // The output reads back as input, attitude included.
+    const object_table back = parse_objects_csv(out_on, "out.csv");
+    CHECK(back.state.has_attitude(0));
+    CHECK_FALSE(back.state.has_attitude(1));
+    CHECK(back.state.attitude(2).damping == 0.5);
+    (void)table;
+
+    const run_result bad = run_cli(dir, with(args, "--gravity-gradient", "maybe"));
+    CHECK(bad.exit_code == 2);
+    CHECK_THAT(bad.err, Contains("--gravity-gradient \"maybe\": expected on or off"));
+    write_text(dir / "bad.csv", "id,x,y,z,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz,I1,I2,I3\n"
+                                "sat-1,7000000,0,0,0,7546,0,1,0,0,0,0,0,0,1,2,4\n");
+    fs::remove(dir / "out.csv");
+    const run_result refused = run_cli(dir, propagate_args("bad.csv", "out.csv"));
+    CHECK(refused.exit_code == 2);
+    CHECK_THAT(refused.err, Contains("bad.csv:2: object 'sat-1': column 'I3'") && Contains("triangle"));
+    CHECK_FALSE(fs::exists(dir / "out.csv"));
+}

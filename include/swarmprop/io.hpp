@@ -5,6 +5,14 @@
 // columns a later version understands, and our own output's `status` column).
 //   required: id, x, y, z (m), vx, vy, vz (m/s)
 //   optional: ax0, ay0, az0 (m/s^2, the constant extra acceleration; default 0)
+//   optional attitude (SPEC section 5), all or none of
+//     qw, qx, qy, qz (unit quaternion, scalar first, body to inertial; within
+//       swarmprop::unit_quaternion_tolerance = 1e-6 of unit length, normalised),
+//     wx, wy, wz (rad/s, body principal axes), I1, I2, I3 (kg m^2, > 0,
+//       triangle inequality), and with them optionally
+//     tx, ty, tz (constant body torque tau0, N m; default 0) and damping
+//       (gravity-gradient damping, N m s, >= 0; default 0).
+//   A row whose attitude fields are all empty is an object without attitude.
 // Numbers must parse completely (std::from_chars grammar, spaces around the
 // field allowed) and be finite; ids are unique and non-empty; no object may lie
 // inside the Earth (|r| < constants::earth_mean_radius). Fields may be quoted
@@ -16,9 +24,11 @@
 // column and the offending text, e.g.
 //   objects.csv:17: column 'vx': "1.2.3" is not a number
 //
-// Output: header `id,x,y,z,vx,vy,vz[,extra...],status`, one row per object in
+// Output: header `id,x,y,z,vx,vy,vz[,attitude][,extra...],status`, one row per object in
 // lane order, numbers with 17 significant digits so that reading the file back
-// gives bit-identical doubles. The file is replaced atomically: either the old
+// gives bit-identical doubles. [attitude] is all 14 attitude columns
+// (qw .. damping) when the state has attitude arrays, with empty fields for
+// objects without attitude. The file is replaced atomically: either the old
 // content or the complete new one is there, never a partial file.
 #pragma once
 

@@ -25,8 +25,11 @@ namespace swarmprop::cli {
 namespace {
 
 constexpr option_spec propagate_options[] = {
-    {"input", "IN.csv", "objects: columns id,x,y,z,vx,vy,vz [ax0,ay0,az0] in m, m/s, m/s^2", true},
-    {"output", "OUT.csv", "final states (id,x,y,z,vx,vy,vz,status); replaced atomically", true},
+    {"input", "IN.csv",
+     "objects: columns id,x,y,z,vx,vy,vz [ax0,ay0,az0] in m, m/s, m/s^2; optional attitude "
+     "qw,qx,qy,qz,wx,wy,wz,I1,I2,I3 [tx,ty,tz,damping]",
+     true},
+    {"output", "OUT.csv", "final states (id,x,y,z,vx,vy,vz[,attitude],status); replaced atomically", true},
     {"method", "NAME", "integration method; `swarmprop methods` lists them", true},
     {"step", "SECONDS", "step length, > 0", true},
     {"duration", "SECONDS", "time to propagate, > 0; a remainder shortens the last step", true},
@@ -34,6 +37,7 @@ constexpr option_spec propagate_options[] = {
     {"epoch", "ISO-8601", "TT epoch of the input states, e.g. 2024-03-01T00:00:00 (default J2000.0)"},
     {"threads", "N", "worker threads, 1 .. 4096 (default: all cores)"},
     {"isa", "NAME", "kernel instruction set; `swarmprop isas` lists them (default: the best)"},
+    {"gravity-gradient", "on|off", "gravity-gradient torque (with its damping) on objects with attitude (default on)"},
 };
 
 constexpr std::string_view default_epoch_text = "2000-01-01T12:00:00 TT (J2000.0)";
@@ -107,6 +111,14 @@ propagate_request parse_request(const parsed_options& options) {
         require_isa(*which, "--isa");
         request.options.kernel_isa = *which;
     }
+    if (const auto gg = options.value("gravity-gradient")) {
+        if (*gg == "on")
+            request.options.gravity_gradient = true;
+        else if (*gg == "off")
+            request.options.gravity_gradient = false;
+        else
+            throw usage_error("--gravity-gradient \"" + *gg + "\": expected on or off");
+    }
     check_output_path(request.output, "output");
     return request;
 }
@@ -143,6 +155,12 @@ void print_summary(const propagate_request& request, const object_table& table, 
                                std::to_string(m.order) + ", " + std::to_string(m.evaluations_per_step) +
                                " force evaluations per step)");
     summary_line("bodies", bodies_name(request.options.forces));
+    std::size_t rotating = 0;
+    for (std::size_t i = 0; i < table.ids.size(); ++i) rotating += table.state.has_attitude(i) ? 1 : 0;
+    if (table.state.has_attitude_arrays()) {
+        summary_line("attitude", std::to_string(rotating) + " objects (gravity-gradient torque " +
+                                     (request.options.gravity_gradient ? "on" : "off") + ")");
+    }
     summary_line("epoch", request.epoch_text);
     summary_line("isa", std::string(isa_name(engine.kernel_isa())));
     summary_line("threads", threads_text(request.options.threads, engine.thread_count()));
@@ -181,9 +199,12 @@ int run_propagate(arguments args) {
     const parsed_options options = parse_options(args, propagate_options);
     if (options.help_requested()) {
         std::fputs(format_help("swarmprop propagate --input IN.csv --output OUT.csv --method NAME --step S "
-                               "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]",
+                               "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]"
+                               " [--gravity-gradient on|off]",
                                "Propagates every object of IN.csv from the epoch over D seconds in steps of S\n"
-                               "seconds and writes the final states to OUT.csv in input order. Objects that fail\n"
+                               "seconds and writes the final states to OUT.csv in input order. Objects with\n"
+                               "attitude columns have their orientation and angular velocity advanced with the\n"
+                               "orbit by the same method (SPEC section 5). Objects that fail\n"
                                "(impact, non-finite state) are frozen at their last good state and written with\n"
                                "their status. Exit status: 0 on success (also with failed objects), 2 for a bad\n"
                                "command line or input file, 1 when writing fails; on any error OUT.csv is not\n"

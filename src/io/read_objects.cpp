@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "attitude_checks.hpp"
 #include "io/csv_records.hpp"
 #include "io/object_columns.hpp"
 #include "io/strict_number.hpp"
@@ -27,6 +28,10 @@ namespace {
 using detail::numeric_object_columns;
 
 constexpr std::size_t numeric_count = numeric_object_columns.size();
+using detail::attitude_column_names;
+constexpr std::size_t attitude_count = attitude_component_count;
+// qw .. I3 come together or not at all; tx, ty, tz, damping are optional with them.
+constexpr std::size_t attitude_required = static_cast<std::size_t>(attitude_component::I3) + 1;
 
 // Long garbage (a binary file read by mistake) should not flood the terminal.
 std::string shown(std::string_view text) {
@@ -49,6 +54,8 @@ std::string required_column_list() {
 struct column_layout {
     std::size_t id = 0;
     std::array<std::optional<std::size_t>, numeric_count> numeric{};
+    std::array<std::optional<std::size_t>, attitude_count> attitude{};
+    bool has_attitude = false;
     std::size_t field_count = 0;
 };
 
@@ -102,8 +109,15 @@ private:
                     known = true;
                 }
             }
+            for (std::size_t c = 0; c < attitude_count; ++c) {
+                if (name == attitude_column_names[c]) {
+                    m_layout.attitude[c] = i;
+                    known = true;
+                }
+            }
             if (!known) m_ignored.push_back(name);
         }
+        check_attitude_header(header.line);
         if (!id_index) fail(header.line, "missing required column '" + std::string(detail::id_column_name) + "'");
         m_layout.id = *id_index;
         for (std::size_t c = 0; c < numeric_count; ++c) {
@@ -113,10 +127,33 @@ private:
         }
     }
 
+    // The attitude columns are all of qw .. I3 (optionally with tx, ty, tz,
+    // damping) or none.
+    void check_attitude_header(std::size_t line) {
+        std::optional<std::size_t> present, missing;
+        for (std::size_t c = 0; c < attitude_count; ++c) {
+            if (m_layout.attitude[c]) {
+                if (!present) present = c;
+            } else if (c < attitude_required && !missing) {
+                missing = c;
+            }
+        }
+        if (!present) return;
+        if (missing) {
+            fail(line, "column '" + std::string(attitude_column_names[*present]) +
+                           "' needs all of the attitude columns qw,qx,qy,qz,wx,wy,wz,I1,I2,I3; '" +
+                           std::string(attitude_column_names[*missing]) + "' is missing");
+        }
+        m_layout.has_attitude = true;
+    }
+
     double read_number(const detail::csv_record& row, std::size_t c) const {
-        const std::size_t index = *m_layout.numeric[c];
+        return parse_field(row, *m_layout.numeric[c], numeric_object_columns[c].name);
+    }
+
+    double parse_field(const detail::csv_record& row, std::size_t index, std::string_view name) const {
         const std::string& text = row.fields[index];
-        const std::string where = "column '" + std::string(numeric_object_columns[c].name) + "': ";
+        const std::string where = "column '" + std::string(name) + "': ";
         double value = 0.0;
         switch (detail::parse_double(text, value)) {
         case detail::number_status::ok:
@@ -147,6 +184,7 @@ private:
             m_values[c].push_back(values[c]);
         }
         check_outside_earth(row.line, id, values);
+        if (m_layout.has_attitude) read_attitude(row, id);
         m_ids.push_back(id);
         m_lines.push_back(row.line);
     }
@@ -177,12 +215,57 @@ private:
         }
     }
 
+    // An object's attitude: every attitude field empty = no attitude; else
+    // qw .. I3 must be there, and the values must describe a rigid body
+    // (detail::check_attitude). The quaternion is normalised.
+    void read_attitude(const detail::csv_record& row, const std::string& id) {
+        std::optional<std::size_t> empty, filled;
+        for (std::size_t c = 0; c < attitude_count; ++c) {
+            if (!m_layout.attitude[c]) continue;
+            const bool blank = detail::trim_blanks(row.fields[*m_layout.attitude[c]]).empty();
+            if (blank && c < attitude_required && !empty) empty = c;
+            if (!blank && !filled) filled = c;
+        }
+        std::array<double, attitude_count> v{};
+        v[static_cast<int>(attitude_component::qw)] = 1.0;
+        if (!filled) {
+            m_attitude_rows.push_back(v);
+            m_attitude_present.push_back(false);
+            return;
+        }
+        if (empty) {
+            fail(row.line, "object '" + id + "': column '" + std::string(attitude_column_names[*empty]) +
+                               "' is empty while '" + std::string(attitude_column_names[*filled]) +
+                               "' is set (leave every attitude field empty for an object without attitude)");
+        }
+        for (std::size_t c = 0; c < attitude_count; ++c) {
+            if (!m_layout.attitude[c]) continue;
+            const std::string& text = row.fields[*m_layout.attitude[c]];
+            v[c] = detail::trim_blanks(text).empty() ? 0.0 : parse_field(row, *m_layout.attitude[c], attitude_column_names[c]);
+        }
+        if (const auto issue = detail::check_attitude(v)) {
+            fail(row.line, "object '" + id + "': column '" + issue->column + "': " + issue->message);
+        }
+        const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+        for (int c = 0; c < 4; ++c) v[c] /= norm;
+        m_attitude_rows.push_back(v);
+        m_attitude_present.push_back(true);
+    }
+
     object_table assemble() {
         object_table table;
         table.state = swarm_state(m_ids.size());
         for (std::size_t c = 0; c < numeric_count; ++c) {
             double* target = table.state.data(numeric_object_columns[c].target);
             std::copy(m_values[c].begin(), m_values[c].end(), target);
+        }
+        if (m_layout.has_attitude) {
+            table.state.enable_attitude();
+            for (std::size_t i = 0; i < m_attitude_rows.size(); ++i) {
+                if (!m_attitude_present[i]) continue;
+                for (int c = 0; c < attitude_component_count; ++c)
+                    table.state.data(static_cast<attitude_component>(c))[i] = m_attitude_rows[i][c];
+            }
         }
         table.ids = std::move(m_ids);
         table.source_lines = std::move(m_lines);
@@ -197,6 +280,8 @@ private:
     std::vector<std::string> m_ids;
     std::vector<std::size_t> m_lines;
     std::array<std::vector<double>, numeric_count> m_values;
+    std::vector<std::array<double, attitude_count>> m_attitude_rows;
+    std::vector<bool> m_attitude_present;
 };
 
 }  // namespace

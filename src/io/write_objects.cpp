@@ -2,6 +2,7 @@
 #include <string>
 #include <unordered_set>
 
+#include "attitude_checks.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_text.hpp"
 #include "io/object_columns.hpp"
@@ -28,6 +29,9 @@ void check_arguments(std::span<const std::string> ids, const swarm_state& state,
     std::unordered_set<std::string> names;
     for (const std::string_view name : detail::written_state_columns) names.emplace(name);
     names.emplace(detail::status_column_name);
+    if (state.has_attitude_arrays()) {
+        for (const std::string_view name : detail::attitude_column_names) names.emplace(name);
+    }
     for (const named_column& column : extra_columns) {
         if (column.name.empty()) throw input_error("write_objects_csv: an extra column has no name");
         if (!names.insert(column.name).second) {
@@ -59,6 +63,13 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
         if (c > 0) buffer.push_back(',');
         buffer.append(detail::written_state_columns[c]);
     }
+    const bool attitude = state.has_attitude_arrays();
+    if (attitude) {
+        for (const std::string_view name : detail::attitude_column_names) {
+            buffer.push_back(',');
+            buffer.append(name);
+        }
+    }
     for (const named_column& column : extra_columns) {
         buffer.push_back(',');
         detail::append_field(buffer, column.name);
@@ -72,6 +83,14 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
         for (const component c : written_components) {
             buffer.push_back(',');
             detail::append_double(buffer, state.data(c)[lane]);
+        }
+        if (attitude) {
+            // An object without attitude gets empty fields (the reader's "none").
+            const bool has = state.has_attitude(lane);
+            for (int c = 0; c < attitude_component_count; ++c) {
+                buffer.push_back(',');
+                if (has) detail::append_double(buffer, state.data(static_cast<attitude_component>(c))[lane]);
+            }
         }
         for (const named_column& column : extra_columns) {
             buffer.push_back(',');
