@@ -41,6 +41,8 @@ inline typename lane_ops<V>::mask load_attitude(const attitude_arrays& aa, std::
     const vec3<V> torque = load3<V>(aa.torque[0], aa.torque[1], aa.torque[2], i);
     const V damping = L::load(aa.damping + i);
     a.has = inertia.x != V(0.0);
+    // A batch of plain lanes only: nothing to prepare (its attitude stages are skipped).
+    if (!L::any(a.has)) return a.has || !a.has;
     const V data_sum = ((inertia.x + inertia.y) + (inertia.z + damping)) + ((torque.x + torque.y) + torque.z);
     const auto finite = attitude_finite(a.q, a.omega) && finite_probe(data_sum) == V(0.0);
     // Stand-ins for lanes without attitude: a unit sphere with no torque.

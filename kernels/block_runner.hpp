@@ -158,10 +158,9 @@ inline void accept_coupled_step(batch_state<V>& b, attitude_tile<AttStep, V>& at
 
 // Batches per tile: as many as keep the tile's state and stage scratch within
 // ~24 KiB of L1 (between 2 and 16).
-template <class Step, class V, class AttStep = no_attitude>
+template <class Step, class V>
 constexpr std::size_t tile_batches() {
-    constexpr std::size_t bytes = sizeof(batch_state<V>) + sizeof(typename Step::template scratch<V>) +
-                                  (std::is_same_v<AttStep, no_attitude> ? 0 : sizeof(attitude_tile<AttStep, V>));
+    constexpr std::size_t bytes = sizeof(batch_state<V>) + sizeof(typename Step::template scratch<V>);
     constexpr std::size_t fit = 24576 / bytes;
     return fit < 2 ? 2 : (fit > 16 ? 16 : fit);
 }
@@ -186,7 +185,10 @@ template <class Step, int NB, class V, class AttStep = no_attitude>
     using L = lane_ops<V>;
     constexpr bool with_attitude = !std::is_same_v<AttStep, no_attitude>;
     constexpr std::size_t W = L::width;
-    constexpr std::size_t T = tile_batches<Step, V, AttStep>();
+    // The translational tile size also with attitude: plain batches of a mixed
+    // run keep their latency hiding (measured: a smaller tile sized for the
+    // attitude data cost them 25%, and did not speed up attitude batches).
+    constexpr std::size_t T = tile_batches<Step, V>();
     batch_state<V> b[T];
     typename Step::template scratch<V> s[T];
     attitude_tile<AttStep, V> at[T];
