@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <type_traits>
 
+#include "attitude_polynomial.hpp"
+#include "attitude_rk.hpp"
+#include "attitude_symplectic.hpp"
 #include "encke.hpp"
 #include "force_models.hpp"
 #include "lane_math.hpp"
@@ -37,6 +40,34 @@ using step_for = typename decltype(step_type_for<M>())::type;
 // argument of the Encke reference).
 template <method_id M>
 inline constexpr auto stage_fractions = schemes::evaluation_fractions<M>();
+
+// The rotational part of the same method (SPEC section 5).
+template <method_id M>
+constexpr auto attitude_step_type_for() {
+    using S = schemes::scheme_of<M>;
+    if constexpr (S::kind == schemes::scheme_kind::runge_kutta)
+        return std::type_identity<attitude_rk<S::data>>{};
+    else if constexpr (S::kind == schemes::scheme_kind::composition)
+        return std::type_identity<attitude_composition<S::data>>{};
+    else if constexpr (S::kind == schemes::scheme_kind::linear)
+        return std::type_identity<attitude_linear<S::passes>>{};
+    else
+        return std::type_identity<attitude_quadratic>{};
+}
+template <method_id M>
+using attitude_step_for = typename decltype(attitude_step_type_for<M>())::type;
+
+// The rotational registers of one batch, for kernels that advance attitude
+// (AttStep = no_attitude: none at all, the kernel is the translational one).
+struct no_attitude {};
+template <class AttStep, class V>
+struct attitude_tile {
+    attitude_batch<V> a;
+    typename AttStep::template scratch<V> s;
+    bool any;  // some alive lane of the batch has attitude
+};
+template <class V>
+struct attitude_tile<no_attitude, V> {};
 
 // The registers of one SIMD batch of lanes while a block runs.
 template <class V>
@@ -68,23 +99,6 @@ inline void retire_unhealthy(batch_state<V>& b, const lane_health<V>& health) no
     b.code = L::select(b.alive && !health.finite, V(double(lane_status::nonfinite)), b.code);
     b.code = L::select(b.alive && health.finite && !health.outside, V(double(lane_status::impact)), b.code);
     b.alive = b.alive && health.finite && health.outside;
-}
-
-// One component of W lanes of a tile, gathered through the tile's lane order.
-template <class V>
-inline V gather(const double* p, const std::size_t* lane) noexcept {
-    using L = lane_ops<V>;
-    alignas(64) double g[L::width];
-    for (std::size_t l = 0; l < L::width; ++l) g[l] = p[lane[l]];
-    return L::load(g);
-}
-
-template <class V>
-inline void scatter(double* p, const std::size_t* lane, const V& v) noexcept {
-    using L = lane_ops<V>;
-    alignas(64) double g[L::width];
-    L::store(g, v);
-    for (std::size_t l = 0; l < L::width; ++l) p[lane[l]] = g[l];
 }
 
 // Loads the lanes lane[0..W) into a batch and checks their input (non-finite
@@ -143,6 +157,20 @@ inline void accept_step(batch_state<V>& b, const vec3<V>& r1, const vec3<V>& v1,
     b.v = select3(b.alive, v1, b.v);
 }
 
+// After a step with attitude: as accept_step, and a lane with attitude whose
+// new q or omega is not finite is retired too (its whole state kept).
+template <class V, class AttStep>
+inline void accept_coupled_step(batch_state<V>& b, attitude_tile<AttStep, V>& at, const vec3<V>& r1,
+                                const vec3<V>& v1, const quat<V>& q1, const vec3<V>& w1,
+                                const step_block& block) noexcept {
+    lane_health<V> health = check_state(r1, v1, block);
+    health.finite = health.finite && (attitude_finite(q1, w1) || !at.a.has);
+    retire_unhealthy(b, health);
+    b.r = select3(b.alive, r1, b.r);
+    b.v = select3(b.alive, v1, b.v);
+    accept_attitude(at.a, b.alive && at.a.has, q1, w1);
+}
+
 // Batches per tile: as many as keep the tile's state and stage scratch within
 // ~24 KiB of L1 (between 2 and 16). (Stabilised batches also use a second
 // scratch and their reference orbit: they spill to L2, which their Kepler
@@ -196,10 +224,15 @@ inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size
 // into the loops; GCC's inlining limits would otherwise leave calls there.
 // Stabilise = false: the Cowell-only loop of a run with stabilisation off
 // (no mode decision, none of the Encke code in the stage loop).
-template <method_id M, int NB, class V, bool Stabilise>
+// With AttStep (the attitude kernel) every translational stage j is followed
+// by the rotational stage j at the stage's absolute position (the force
+// functor's last_position, Cowell or Encke), in batches that have an
+// attitude lane.
+template <method_id M, int NB, class V, bool Stabilise, class AttStep>
 [[gnu::flatten]] std::size_t run_tiles(const lane_arrays& la, std::size_t begin, std::size_t end,
                                        const step_block& block) noexcept {
     using L = lane_ops<V>;
+    constexpr bool with_attitude = !std::is_same_v<AttStep, no_attitude>;
     using Step = step_for<M>;
     using mask = typename L::mask;
     constexpr std::size_t W = L::width;
@@ -213,6 +246,10 @@ template <method_id M, int NB, class V, bool Stabilise>
     mask stabilised[T];
     bool any_cowell[T], any_stabilised[T];
     std::size_t lane[T * W];
+    // (The translational tile size also with attitude: plain batches of a mixed
+    // run keep their latency hiding.)
+    attitude_tile<AttStep, V> at[T];
+    const torque_model torques{block.mu_central, block.gravity_gradient};
     const vec3<V> zero{V(0.0), V(0.0), V(0.0)};
     if constexpr (!Stabilise)
         for (std::size_t t = 0; t < T; ++t) any_cowell[t] = true;
@@ -222,7 +259,14 @@ template <method_id M, int NB, class V, bool Stabilise>
         const std::size_t batches = (end - i) / W < T ? (end - i) / W : T;
         order_tile_lanes<NB>(la, i, batches * W, block, lane);
         bool any = false;
-        for (std::size_t t = 0; t < batches; ++t) any = load_batch(la, lane + t * W, block, b[t]) || any;
+        for (std::size_t t = 0; t < batches; ++t) {
+            any = load_batch(la, lane + t * W, block, b[t]) || any;
+            if constexpr (with_attitude) {
+                const auto finite = load_attitude(la.attitude, lane + t * W, at[t].a);
+                retire_unhealthy(b[t], lane_health<V>{finite, finite || !finite});
+                at[t].any = L::any(b[t].alive && at[t].a.has);
+            }
+        }
         for (std::size_t n = 0; any && n < block.n_steps; ++n) {
             const V h(block.h[n]);
             const stage_bodies* st = block.stages + n * E;
@@ -239,13 +283,22 @@ template <method_id M, int NB, class V, bool Stabilise>
             static_for<E>([&](auto j) {
                 constexpr std::size_t J = decltype(j)::value;
                 for (std::size_t t = 0; t < batches; ++t) {
+                    vec3<V> position;  // the stage's absolute position, for the torque
                     if (any_cowell[t]) {
                         cowell_force<NB, V> force{b[t].a0, st, block.mu_central};
                         Step::template stage<J>(b[t].r, b[t].v, h, force, s[t]);
+                        position = force.last_position;
                     }
-                    if (Stabilise && any_stabilised[t]) {
-                        encke_force<NB, V, E, stage_fractions<M>> force{b[t].a0, st, &reference[t]};
-                        Step::template stage<J>(zero, zero, h, force, deviation[t]);
+                    if constexpr (Stabilise) {
+                        if (any_stabilised[t]) {
+                            encke_force<NB, V, E, stage_fractions<M>> force{b[t].a0, st, &reference[t]};
+                            Step::template stage<J>(zero, zero, h, force, deviation[t]);
+                            position = any_cowell[t] ? select3(stabilised[t], force.last_position, position)
+                                                     : force.last_position;
+                        }
+                    }
+                    if constexpr (with_attitude) {
+                        if (at[t].any) AttStep::template stage<J>(position, at[t].a, h, torques, at[t].s);
                     }
                 }
             });
@@ -261,24 +314,41 @@ template <method_id M, int NB, class V, bool Stabilise>
                     r1 = select3(stabilised[t], reference[t].r_end + dr, r1);
                     v1 = select3(stabilised[t], reference[t].v_end + dv, v1);
                 }
-                accept_step(b[t], r1, v1, block);
+                bool accepted = false;
+                if constexpr (with_attitude) {
+                    if (at[t].any) {
+                        quat<V> q1;
+                        vec3<V> w1;
+                        AttStep::finish(at[t].a, h, at[t].s, q1, w1);
+                        accept_coupled_step(b[t], at[t], r1, v1, q1, w1, block);
+                        accepted = true;
+                    }
+                }
+                if (!accepted) accept_step(b[t], r1, v1, block);
                 if constexpr (Stabilise)
                     b[t].stabilised =
                         L::select(stabilised[t] && b[t].alive, b[t].stabilised + V(1.0), b[t].stabilised);
             }
         }
-        for (std::size_t t = 0; t < batches; ++t) failed += store_batch(la, lane + t * W, b[t]);
+        for (std::size_t t = 0; t < batches; ++t) {
+            if constexpr (with_attitude) {
+                if (at[t].any) store_attitude(la.attitude, lane + t * W, at[t].a);
+            }
+            failed += store_batch(la, lane + t * W, b[t]);
+        }
     }
     return failed;
 }
 
-template <method_id M, int NB, class V>
+template <method_id M, int NB, class V, class AttStep = no_attitude>
 std::size_t run_block(const lane_arrays& la, std::size_t begin, std::size_t end, const step_block& block) noexcept {
-    return block.stabilise == stabilise_mode_code::off ? run_tiles<M, NB, V, false>(la, begin, end, block)
-                                                       : run_tiles<M, NB, V, true>(la, begin, end, block);
+    return block.stabilise == stabilise_mode_code::off
+               ? run_tiles<M, NB, V, false, AttStep>(la, begin, end, block)
+               : run_tiles<M, NB, V, true, AttStep>(la, begin, end, block);
 }
 
-// The table of one ISA: every method x every third-body count.
+// The table of one ISA: every method x every third-body count, without and
+// with attitude.
 template <class V>
 kernel_table make_kernel_table() noexcept {
     kernel_table table{};
@@ -290,6 +360,10 @@ kernel_table make_kernel_table() noexcept {
         table.run[int(M)][0] = &run_block<M, 0, V>;
         table.run[int(M)][1] = &run_block<M, 1, V>;
         table.run[int(M)][2] = &run_block<M, 2, V>;
+        using AttStep = attitude_step_for<M>;
+        table.run_attitude[int(M)][0] = &run_block<M, 0, V, AttStep>;
+        table.run_attitude[int(M)][1] = &run_block<M, 1, V, AttStep>;
+        table.run_attitude[int(M)][2] = &run_block<M, 2, V, AttStep>;
     });
     return table;
 }

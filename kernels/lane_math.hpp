@@ -120,6 +120,23 @@ inline vec3<V> select3(const typename lane_ops<V>::mask& m, const vec3<V>& a, co
     return {L::select(m, a.x, b.x), L::select(m, a.y, b.y), L::select(m, a.z, b.z)};
 }
 
+// One component of W lanes of a tile, gathered through the tile's lane order.
+template <class V>
+inline V gather(const double* p, const std::size_t* lane) noexcept {
+    using L = lane_ops<V>;
+    alignas(64) double g[L::width];
+    for (std::size_t l = 0; l < L::width; ++l) g[l] = p[lane[l]];
+    return L::load(g);
+}
+
+template <class V>
+inline void scatter(double* p, const std::size_t* lane, const V& v) noexcept {
+    using L = lane_ops<V>;
+    alignas(64) double g[L::width];
+    L::store(g, v);
+    for (std::size_t l = 0; l < L::width; ++l) p[lane[l]] = g[l];
+}
+
 // The index of a stage within a step, as a type: force models are called with
 // it so that stage-dependent data (body positions, reference orbits) is picked
 // at compile time.

@@ -10,11 +10,13 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <sstream>
 #include <vector>
 
+#include "attitude_checks.hpp"
 #include "body_ephemeris.hpp"
 #include "evaluation_times.hpp"
 #include "kernel_dispatch.hpp"
@@ -72,6 +74,35 @@ void check_time_span(const force_model& forces, double t_first, double t_last, c
         throw input_error(std::string(origin) + ": the run spans JD " + number_text(jd_first) + " .. " +
                           number_text(jd_last) +
                           " (TT), outside 1900-2100 where ERFA's Sun and Moon ephemerides are valid");
+}
+
+// Every lane that will be stepped and has attitude must describe a rigid
+// body; otherwise input_error naming the lane (the kernels only check
+// finiteness, and read "I1 != 0" as "has attitude").
+void check_attitude_lanes(const swarm_state& state, const char* origin) {
+    if (!state.has_attitude_arrays()) return;
+    std::array<double, attitude_component_count> v{};
+    for (std::size_t i = 0; i < state.size(); ++i) {
+        if (state.status(i) != lane_status::ok || !state.has_attitude(i)) continue;
+        for (int c = 0; c < attitude_component_count; ++c) v[c] = state.data(static_cast<attitude_component>(c))[i];
+        // Non-finite values are the kernels' to mark (status nonfinite), as for r and v.
+        bool finite = true;
+        for (const double x : v) finite = finite && std::isfinite(x);
+        if (!finite) continue;
+        if (const auto issue = detail::check_attitude(v))
+            throw input_error(std::string(origin) + ": lane " + std::to_string(i) + ": " + issue->column + ": " +
+                              issue->message);
+    }
+}
+
+kernels::attitude_arrays attitude_views(swarm_state& state) {
+    if (!state.has_attitude_arrays()) return {};
+    using a = attitude_component;
+    return {{state.data(a::qw), state.data(a::qx), state.data(a::qy), state.data(a::qz)},
+            {state.data(a::wx), state.data(a::wy), state.data(a::wz)},
+            {state.data(a::I1), state.data(a::I2), state.data(a::I3)},
+            {state.data(a::tx), state.data(a::ty), state.data(a::tz)},
+            state.data(a::damping)};
 }
 
 }  // namespace
@@ -151,7 +182,9 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     // kernel when it loads them (counted in lanes_failed like later failures).
     propagation_summary summary;
     const int nb = options.forces.third_body_count();
-    const kernels::block_kernel kernel = table->run[static_cast<int>(options.method)][nb];
+    const bool attitude = state.has_attitude_arrays();
+    const kernels::block_kernel kernel = attitude ? table->run_attitude[static_cast<int>(options.method)][nb]
+                                                  : table->run[static_cast<int>(options.method)][nb];
     const std::size_t evals = fractions.size();
 
     kernels::lane_arrays lanes{state.data(component::x),   state.data(component::y),
@@ -159,7 +192,7 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
                                state.data(component::vy),  state.data(component::vz),
                                state.data(component::ax0), state.data(component::ay0),
                                state.data(component::az0), state.data(component::stabilised_steps),
-                               state.status_data()};
+                               state.status_data(),            attitude_views(state)};
     const std::size_t padded = state.padded_size();
     const std::size_t tiles = (padded + tile_lanes - 1) / tile_lanes;
 
@@ -198,7 +231,8 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
                                             std::min(steps_per_block, n - k0), constants::mu_earth,
                                             constants::earth_mean_radius * constants::earth_mean_radius,
                                             static_cast<kernels::stabilise_mode_code>(options.stabilise),
-                                            options.stabilise_threshold};
+                                            options.stabilise_threshold,
+                                            options.gravity_gradient};
         }
         // Each tile runs all blocks of the chunk; its lanes stay in L2 between
         // blocks. (A pointer, not the thread_local: inside a lambda run by a
@@ -229,6 +263,7 @@ propagation_summary propagator::step(swarm_state& state, double t, double h) con
     if (!std::isfinite(h) || h == 0.0)
         throw input_error("step: step h = " + number_text(h) + " must be finite and non-zero");
     check_time_span(m_impl->options.forces, t, t + h, "step");
+    check_attitude_lanes(state, "step");
     return m_impl->run(state, 1, [t](std::size_t) { return t; }, [h](std::size_t) { return h; });
 }
 
@@ -255,6 +290,7 @@ propagation_summary propagator::propagate(swarm_state& state, double t0, double 
     if (count == 0) count = 1;
     const double t_end = t0 + duration;
     check_time_span(m_impl->options.forces, t0, t_end, "propagate");
+    check_attitude_lanes(state, "propagate");
     auto t_of = [=](std::size_t k) { return t0 + double(k) * step; };
     auto h_of = [=](std::size_t k) { return k + 1 == count ? t_end - t_of(k) : step; };
     return m_impl->run(state, count, t_of, h_of);
