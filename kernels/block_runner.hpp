@@ -283,7 +283,7 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
             static_for<E>([&](auto j) {
                 constexpr std::size_t J = decltype(j)::value;
                 for (std::size_t t = 0; t < batches; ++t) {
-                    vec3<V> position;  // the stage's absolute position, for the torque
+                    vec3<V> position = b[t].r;  // the stage's absolute position, for the torque (set below)
                     if (any_cowell[t]) {
                         cowell_force<NB, V> force{b[t].a0, st, block.mu_central};
                         Step::template stage<J>(b[t].r, b[t].v, h, force, s[t]);
