@@ -73,6 +73,7 @@ struct attitude_tile<no_attitude, V> {};
 template <class V>
 struct batch_state {
     vec3<V> r, v, a0;
+    vec3<V> h_a0;  // h a0 for the step being taken (cowell_force::scaled)
     typename lane_ops<V>::mask alive;
     V code;        // 0 = still ok, else the lane_status the lane failed with
     V stabilised;  // steps of this block taken stabilised
@@ -172,14 +173,15 @@ inline void accept_coupled_step(batch_state<V>& b, attitude_tile<AttStep, V>& at
 }
 
 // Batches per tile: as many as keep the tile's state and stage scratch within
-// ~24 KiB of L1 (between 2 and 16). (Stabilised batches also use a second
-// scratch and their reference orbit: they spill to L2, which their Kepler
-// solves hide.)
-template <class Step, class V>
+// ~24 KiB of L1 (between 2 and 16), a multiple of the group size G of
+// for_each_batch. (Stabilised batches also use a second scratch and their
+// reference orbit: they spill to L2, which their Kepler solves hide.)
+template <class Step, class V, std::size_t G>
 constexpr std::size_t tile_batches() {
     constexpr std::size_t bytes = sizeof(batch_state<V>) + sizeof(typename Step::template scratch<V>);
     constexpr std::size_t fit = 24576 / bytes;
-    return fit < 2 ? 2 : (fit > 16 ? 16 : fit);
+    constexpr std::size_t clamped = fit < 2 ? 2 : (fit > 16 ? 16 : fit);
+    return clamped < G ? G : clamped / G * G;
 }
 
 // The order in which a tile's lanes fill its batches. With automatic
@@ -201,12 +203,35 @@ inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size
         const std::size_t i = first + l;
         const vec3<double> r{la.x[i], la.y[i], la.z[i]}, v{la.vx[i], la.vy[i], la.vz[i]};
         const vec3<double> a0{la.ax0[i], la.ay0[i], la.az0[i]};
-        expected[l] = stabilised_lanes<NB, double>(r, v, a0, la.status[i] == lane_status::ok, block.h[0],
-                                                   block.stages[0], block);
+        expected[l] = stabilised_lanes<NB, double>(make_kepler_start(r, v, block.mu_central), a0,
+                                                   la.status[i] == lane_status::ok, block.h[0], block.stages[0],
+                                                   block);
         if (expected[l]) lane[front++] = i;
     }
     for (std::size_t l = 0; l < count; ++l)
         if (!expected[l]) lane[front++] = first + l;
+}
+
+// A stage and the end of the deviation's step (Encke), which starts at rest:
+// the step type's from_rest form where it has one, else its general form
+// with r = v = 0.
+template <class Step, std::size_t J, class V, class Force, class Scratch>
+inline void deviation_stage(const V& h, Force& force, Scratch& s) noexcept {
+    if constexpr (requires { Step::template stage<J>(from_rest{}, h, force, s); }) {
+        Step::template stage<J>(from_rest{}, h, force, s);
+    } else {
+        const vec3<V> zero{V(0.0), V(0.0), V(0.0)};
+        Step::template stage<J>(zero, zero, h, force, s);
+    }
+}
+template <class Step, class V, class Scratch>
+inline void deviation_finish(vec3<V>& dr, vec3<V>& dv, const V& h, const Scratch& s) noexcept {
+    if constexpr (requires { Step::finish(from_rest{}, dr, dv, h, s); }) {
+        Step::finish(from_rest{}, dr, dv, h, s);
+    } else {
+        dr = dv = vec3<V>{V(0.0), V(0.0), V(0.0)};
+        Step::finish(dr, dv, h, s);
+    }
 }
 
 // Runs lanes [begin, end) through the block, a tile of batches at a time.
@@ -236,7 +261,12 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
     using Step = step_for<M>;
     using mask = typename L::mask;
     constexpr std::size_t W = L::width;
-    constexpr std::size_t T = tile_batches<Step, V>();
+    // Loops over the batches run in groups of G = 4 where they have no
+    // per-batch branches: the stages of a Cowell-only run, and the Encke
+    // path's reference orbits; the tile is a multiple of G.
+    constexpr std::size_t G = 4;
+    constexpr std::size_t T = tile_batches<Step, V, G>();
+    constexpr std::size_t G_stages = (!Stabilise && !with_attitude) ? G : 1;
     constexpr std::size_t E = Step::evaluations;
     batch_state<V> b[T];
     typename Step::template scratch<V> s[T];
@@ -250,7 +280,6 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
     // run keep their latency hiding.)
     attitude_tile<AttStep, V> at[T];
     const torque_model torques{block.mu_central, block.gravity_gradient};
-    const vec3<V> zero{V(0.0), V(0.0), V(0.0)};
     if constexpr (!Stabilise)
         for (std::size_t t = 0; t < T; ++t) any_cowell[t] = true;
     std::size_t failed = 0;
@@ -269,30 +298,37 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
         }
         for (std::size_t n = 0; any && n < block.n_steps; ++n) {
             const V h(block.h[n]);
+            const V minus_mu_h(-block.mu_central * block.h[n]);
             const stage_bodies* st = block.stages + n * E;
+            if (n == 0 || block.h[n] != block.h[n - 1])
+                for (std::size_t t = 0; t < batches; ++t) b[t].h_a0 = h * b[t].a0;
             if constexpr (Stabilise) {
+                // The reference orbit's start is also what the decision needs.
+                for_each_batch<G>(batches, [&](std::size_t t) {
+                    start[t] = make_kepler_start(b[t].r, b[t].v, block.mu_central);
+                });
                 for (std::size_t t = 0; t < batches; ++t) {
-                    stabilised[t] = stabilised_lanes<NB>(b[t].r, b[t].v, b[t].a0, b[t].alive, h, st[0], block);
+                    stabilised[t] = stabilised_lanes<NB>(start[t], b[t].a0, b[t].alive, h, st[0], block);
                     any_stabilised[t] = L::any(stabilised[t]);
                     any_cowell[t] = L::any(b[t].alive && !stabilised[t]);
-                    if (any_stabilised[t]) start[t] = make_kepler_start(b[t].r, b[t].v, block.mu_central);
                 }
                 make_encke_references<E, stage_fractions<M>>(start, stabilised, any_stabilised, batches, h,
                                                              block.mu_central, reference);
             }
             static_for<E>([&](auto j) {
                 constexpr std::size_t J = decltype(j)::value;
-                for (std::size_t t = 0; t < batches; ++t) {
+                const auto stage_of = [&](std::size_t t) {
                     vec3<V> position = b[t].r;  // the stage's absolute position, for the torque (set below)
-                    if (any_cowell[t]) {
-                        cowell_force<NB, V> force{b[t].a0, st, block.mu_central};
+                    if (!Stabilise || any_cowell[t]) {
+                        cowell_force<NB, V> force{b[t].a0, st, block.mu_central, b[t].h_a0, minus_mu_h};
                         Step::template stage<J>(b[t].r, b[t].v, h, force, s[t]);
                         position = force.last_position;
                     }
                     if constexpr (Stabilise) {
                         if (any_stabilised[t]) {
-                            encke_force<NB, V, E, stage_fractions<M>> force{b[t].a0, st, &reference[t]};
-                            Step::template stage<J>(zero, zero, h, force, deviation[t]);
+                            encke_force<NB, V, E, stage_fractions<M>> force{b[t].r, b[t].a0, st, &reference[t], stabilised[t],
+                                                                            b[t].h_a0};
+                            deviation_stage<Step, J>(h, force, deviation[t]);
                             position = any_cowell[t] ? select3(stabilised[t], force.last_position, position)
                                                      : force.last_position;
                         }
@@ -300,16 +336,16 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                     if constexpr (with_attitude) {
                         if (at[t].any) AttStep::template stage<J>(position, at[t].a, h, torques, at[t].s);
                     }
-                }
+                };
+                for_each_batch<G_stages>(batches, stage_of);
             });
             for (std::size_t t = 0; t < batches; ++t) {
                 vec3<V> r1 = b[t].r;
                 vec3<V> v1 = b[t].v;
-                if (any_cowell[t]) Step::finish(r1, v1, h, s[t]);
+                if (!Stabilise || any_cowell[t]) Step::finish(r1, v1, h, s[t]);
                 if (Stabilise && any_stabilised[t]) {
-                    vec3<V> dr = zero;
-                    vec3<V> dv = zero;
-                    Step::finish(dr, dv, h, deviation[t]);
+                    vec3<V> dr, dv;
+                    deviation_finish<Step>(dr, dv, h, deviation[t]);
                     // Rectification: the new osculating state.
                     r1 = select3(stabilised[t], reference[t].r_end + dr, r1);
                     v1 = select3(stabilised[t], reference[t].v_end + dv, v1);

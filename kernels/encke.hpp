@@ -43,13 +43,15 @@ constexpr std::array<std::size_t, E> first_same_time(const std::array<double, E>
     return first;
 }
 
-// The reference orbit of one batch at the stage times of one step.
+// The reference orbit of one batch at the stage times of one step: rho,
+// mu/rho^3 and 1/rho^2 at each distinct stage time 0 < c_j h < h (index: the
+// first stage at that time), and the end point.
 template <class V, std::size_t E>
 struct encke_reference {
     vec3<V> rho[E];
     V mu_over_rho3[E];
     V inv_rho2[E];
-    vec3<V> r_end, v_end;  // rho(h), rho'(h)
+    vec3<V> r_end, v_end;  // rho(h), rho'(h); mu_over_rho3 and inv_rho2 of c_j = 1 are at its index
 };
 
 // First guess of chi(dt). Short arcs (dt below a tenth of the local
@@ -129,9 +131,7 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
         const V inv_r0_3 = k[t].inv_r0 * k[t].inv_r0 * k[t].inv_r0;
         const V inv_r1_3 = end.inv_r * end.inv_r * end.inv_r;
         const V h_sq = h * h;
-        const vec3<V> h_v0 = h * k[t].v0, h_v1 = h * end.v;
-        const vec3<V> h2_a0 = (-V(mu) * h_sq * inv_r0_3) * k[t].r0;
-        const vec3<V> h2_a1 = (-V(mu) * h_sq * inv_r1_3) * end.r;
+        const V minus_mu_h_sq = -V(mu) * h_sq;
         const V fastest = L::max(inv_r0_3, inv_r1_3);
         // |h| sqrt(mu / r^3) < limit at the faster end, squared.
         const auto long_arc = active[t] && !(h_sq * (V(mu) * fastest) < V(hermite_arc_limit * hermite_arc_limit));
@@ -139,22 +139,21 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
         const V slope0 = h * (V(k[t].sqrt_mu) * k[t].inv_r0);
         static_for<E>([&](auto j_index) {
             constexpr std::size_t j = decltype(j_index)::value;
-            if constexpr (first[j] == j) {
+            // (Stages at the step start need no reference: see encke_force.)
+            if constexpr (first[j] == j && C[j] != 0.0) {
                 constexpr double c = C[j];
                 vec3<V> rho;
                 V inv_rho;
-                if constexpr (c == 0.0) {
-                    rho = k[t].r0;
-                    inv_rho = k[t].inv_r0;
-                } else if constexpr (c == 1.0) {
-                    rho = end.r;
+                if constexpr (c == 1.0) {
+                    rho = end.r;  // (read from r_end)
                     inv_rho = end.inv_r;
                 } else {
+                    // The end accelerations -mu r/r^3 are along r0 and r1, so the
+                    // interpolant is a combination of r0, v0, r1, v1 alone.
                     constexpr quintic_hermite_weights w = quintic_hermite(c);
-                    rho = fma3(V(w.h0), k[t].r0,
-                               fma3(V(w.h1), h_v0,
-                                    fma3(V(w.h2), h2_a0,
-                                         fma3(V(w.h3), end.r, fma3(V(w.h4), h_v1, V(w.h5) * h2_a1)))));
+                    const V w_r0 = L::fma(V(w.h2) * minus_mu_h_sq, inv_r0_3, V(w.h0));
+                    const V w_r1 = L::fma(V(w.h5) * minus_mu_h_sq, inv_r1_3, V(w.h3));
+                    rho = fma3(w_r0, k[t].r0(), fma3(V(w.h1) * h, k[t].v0(), fma3(w_r1, end.r, (V(w.h4) * h) * end.v)));
                     if (any_long) {
                         // Cubic Hermite guess for chi(c h) (chi' = sqrt(mu)/r) when no
                         // revolution was dropped, else the default guess.
@@ -162,8 +161,8 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
                         constexpr double g01 = c * c * (3.0 - 2.0 * c);
                         constexpr double g11 = c * c * (c - 1.0);
                         const V slope1 = h * (V(k[t].sqrt_mu) * end.inv_r);
-                        // No revolution dropped: |h| n / (2 pi) < 1/2.
-                        const auto whole_arc = L::abs(h) * k[t].revolutions_per_second < V(0.5);
+                        // No revolution dropped.
+                        const auto whole_arc = !beyond_half_revolution(k[t], h);
                         const V hermite_chi = L::fma(V(g10), slope0, L::fma(V(g01), end.chi, V(g11) * slope1));
                         const V dt = V(c) * h;
                         const V guess = L::select(whole_arc, hermite_chi, chi_guess(k[t], dt, mu));
@@ -171,7 +170,7 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
                     }
                     inv_rho = V(1.0) / L::sqrt(norm2(rho));
                 }
-                ref[t].rho[j] = rho;
+                if constexpr (c != 1.0) ref[t].rho[j] = rho;
                 ref[t].inv_rho2[j] = inv_rho * inv_rho;
                 ref[t].mu_over_rho3[j] = V(mu) * (inv_rho * inv_rho * inv_rho);
             }
@@ -179,29 +178,112 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
     }
 }
 
-// The deviation's acceleration (see the top of this file).
+// Battin's q-series. With g(q) = 1 - (1 + q)^(-3/2) = f(q) / (1 + q)^(3/2),
+// the deviation's central term is -(mu/rho^3) (d - g(q) r), r = rho + d, and
+//   g(q) = q (3/2 - 15/8 q + 35/16 q^2 - 315/128 q^3 + 693/256 q^4 - ...)
+// (the binomial series of (1 + q)^(-3/2); Battin 1999, sec. 8.3, gives the
+// same expansion of f(q) for small q). For |q| <= 1e-4 the first omitted term
+// is below 2e-20 of g: the polynomial is the closed form to rounding, without
+// its square root and division. Within one step q ~ 2|d|/rho stays far below
+// that bound (1e-7 for a LEO lane with Moon and Sun at 600 s steps); lanes
+// beyond it take the closed form, each lane by its own q.
+inline constexpr double battin_series_limit = 1e-4;
+
+template <class V>
+inline V battin_g_series(const V& q) noexcept {
+    using L = lane_ops<V>;
+    const V poly = L::fma(L::fma(L::fma(L::fma(q, V(693.0 / 256.0), V(-315.0 / 128.0)), q, V(35.0 / 16.0)), q,
+                                 V(-15.0 / 8.0)),
+                          q, V(3.0 / 2.0));
+    return q * poly;
+}
+
+// g(q) in closed form: f(q) / p with p = (1 + q)^(3/2) and
+// f(q) = q (3 + 3q + q^2) / (1 + p) (no cancellation for any q > -1).
+template <class V>
+inline V battin_g_closed(const V& q) noexcept {
+    using L = lane_ops<V>;
+    const V one_q = V(1.0) + q;
+    const V p = one_q * L::sqrt(one_q);
+    const V q_poly = q * L::fma(q, q + V(3.0), V(3.0));  // q (3 + 3q + q^2)
+    return q_poly / (p * (V(1.0) + p));
+}
+
+// The deviation's acceleration (see the top of this file). The steps ask for
+// h times it (scaled, the Runge-Kutta increments) or for it alone; both are
+//   c (g rho + (g - 1) d) + h (a0 + tidal terms at r),  c = h mu / rho^3,
+// i.e. h [-(mu/rho^3)(d - g r) + ...], with h folded into c and into h a0.
 template <int NB, class V, std::size_t E, const std::array<double, E>& C>
 struct encke_force {
-    vec3<V> a0;
+    const vec3<V>& start;  // the lanes' position at the step start, rho(0)
+    const vec3<V>& a0;
     const stage_bodies* stages;
     const encke_reference<V, E>* ref;
+    typename lane_ops<V>::mask active;  // the batch's stabilised lanes (the others' reference is not solved)
+    const vec3<V>& h_a0;                // h a0 of this step
     vec3<V> last_position{};
 
     template <std::size_t J>
+    vec3<V> scaled(stage_index<J>, const vec3<V>& d, const V& h) noexcept {
+        return evaluate<J>(d, h, h * ref->mu_over_rho3[first_same_time(C)[J]], h_a0);
+    }
+
+    // h times the acceleration at d = 0 (see rk_step's from_rest): the central
+    // term is exactly zero there (q = g = 0), only the others remain.
+    template <std::size_t J>
+    vec3<V> scaled_at_rest(stage_index<J>, const V& h) noexcept {
+        last_position = reference_position<J>();
+        if constexpr (NB == 0)
+            return h_a0;
+        else
+            return h * perturbing_acceleration<NB>(last_position, a0, stages[J]);
+    }
+
+    template <std::size_t J>
     vec3<V> operator()(stage_index<J>, const vec3<V>& d) noexcept {
+        return evaluate<J>(d, V(1.0), ref->mu_over_rho3[first_same_time(C)[J]], a0);
+    }
+
+  private:
+    template <std::size_t J>
+    const vec3<V>& reference_position() const noexcept {
+        if constexpr (C[J] == 0.0)
+            return start;
+        else if constexpr (C[J] == 1.0)
+            return ref->r_end;
+        else
+            return ref->rho[first_same_time(C)[J]];
+    }
+
+    template <std::size_t J>
+    vec3<V> evaluate(const vec3<V>& d, const V& h, const V& c, const vec3<V>& h_a0_or_a0) noexcept {
         using L = lane_ops<V>;
         constexpr std::size_t s = first_same_time(C)[J];
-        const vec3<V>& rho = ref->rho[s];
+        if constexpr (C[J] == 0.0) {
+            // At the step start every method evaluates at d = 0, where the
+            // central term is exactly zero (q = g = 0 below): only the others.
+            const vec3<V> r = start + d;
+            last_position = r;
+            if constexpr (NB == 0)
+                return h_a0_or_a0;
+            else
+                return h * perturbing_acceleration<NB>(r, a0, stages[J]);
+        }
+        const vec3<V>& rho = reference_position<J>();
         const vec3<V> r = rho + d;
         last_position = r;
+        // |r|^2 = rho^2 (1 + q).
         const V q = dot(d, fma3(V(2.0), rho, d)) * ref->inv_rho2[s];
-        const V one_q = V(1.0) + q;
-        const V p = one_q * L::sqrt(one_q);
-        const V one_p = V(1.0) + p;
-        const V q_poly = q * L::fma(q, q + V(3.0), V(3.0));  // q (3 + 3q + q^2)
-        const V k = -ref->mu_over_rho3[s] / (p * one_p);
-        const vec3<V> bracket = fma3(one_p, d, -q_poly * rho);
-        return fma3(k, bracket, perturbing_acceleration<NB>(r, a0, stages[J]));
+        const auto small = L::abs(q) <= V(battin_series_limit);
+        V g = battin_g_series(q);
+        if (!L::all(small || !active)) g = L::select(small, g, battin_g_closed(q));
+        const V cg = c * g;
+        vec3<V> other;
+        if constexpr (NB == 0)
+            other = h_a0_or_a0;
+        else
+            other = h * perturbing_acceleration<NB>(r, a0, stages[J]);
+        return fma3(cg, rho, fma3(cg - c, d, other));
     }
 };
 
@@ -217,16 +299,15 @@ struct encke_force {
 inline constexpr double central_dominance = 0.1;
 
 template <int NB, class V>
-inline typename lane_ops<V>::mask stabilised_lanes(const vec3<V>& r, const vec3<V>& v, const vec3<V>& a0,
+inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, const vec3<V>& a0,
                                                     const typename lane_ops<V>::mask& alive, const V& h,
                                                     const stage_bodies& first_stage, const step_block& block) noexcept {
     using L = lane_ops<V>;
     if (block.stabilise == stabilise_mode_code::off) return alive && (h != h);  // none
     if (block.stabilise == stabilise_mode_code::always) return alive;
     const double mu = block.mu_central;
-    const V r2 = norm2(r);
-    const V inv_r = V(1.0) / L::sqrt(r2);
-    const V alpha = L::fma(V(2.0), inv_r, -norm2(v) * V(1.0 / mu));
+    const V inv_r = k.inv_r0;
+    const V alpha = k.alpha;
     // Squared rates, no roots: n^2 = mu |alpha|^3, local rate^2 = mu / r^3.
     const V mean_motion_sq = V(mu) * (alpha * alpha * L::abs(alpha));
     const V local_rate_sq = V(mu) * (inv_r * inv_r * inv_r);
@@ -234,9 +315,10 @@ inline typename lane_ops<V>::mask stabilised_lanes(const vec3<V>& r, const vec3<
     const double limit = block.stabilise_threshold * 2.0 * 3.14159265358979323846;
     auto m = alive && ((h * h) * n_sq > V(limit * limit));
     if (L::any(m)) {
-        const vec3<V> other = perturbing_acceleration<NB>(r, a0, first_stage);
-        // |other| <= 0.1 mu / r^2, squared: |other|^2 r^4 <= 0.01 mu^2.
-        m = m && (norm2(other) * (r2 * r2) <= V(central_dominance * central_dominance * mu * mu));
+        const vec3<V> other = perturbing_acceleration<NB>(k.r0(), a0, first_stage);
+        // |other| <= 0.1 mu / r^2, squared: |other|^2 <= 0.01 mu^2 / r^4.
+        const V inv_r2 = inv_r * inv_r;
+        m = m && (norm2(other) <= V(central_dominance * central_dominance * mu * mu) * (inv_r2 * inv_r2));
     }
     return m;
 }

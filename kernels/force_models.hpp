@@ -13,9 +13,11 @@ namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
 template <int NB, class V>
 struct cowell_force {
-    vec3<V> a0;                   // constant extra acceleration of the lanes
+    const vec3<V>& a0;            // constant extra acceleration of the lanes
     const stage_bodies* stages;   // the step's stage data, one per evaluation
     double mu;                    // central body's GM
+    const vec3<V>& h_a0;          // h a0, formed once per step by the caller
+    V minus_mu_h;                 // -mu h of this step
     vec3<V> last_position{};
 
     template <std::size_t J>
@@ -23,6 +25,32 @@ struct cowell_force {
         last_position = r;
         return acceleration<NB>(r, a0, stages[J], mu);
     }
+
+    // h A(r), the stage increment of the Runge-Kutta steps: h is folded into
+    // the central term's coefficient, -mu h / |r|^3, and into h a0, which
+    // saves the three products h A per stage (of ~25 multiply-unit
+    // operations per evaluation, which compete with the sqrt and div).
+    template <std::size_t J>
+    vec3<V> scaled(stage_index<J>, const vec3<V>& r, const V& h) noexcept {
+        using L = lane_ops<V>;
+        last_position = r;
+        const V r2 = norm2(r);
+        const V k = minus_mu_h / (r2 * L::sqrt(r2));
+        if constexpr (NB == 0)
+            return fma3(k, r, h_a0);
+        else
+            return fma3(k, r, h * perturbing_acceleration<NB>(r, a0, stages[J]));
+    }
 };
+
+// h force(r) of any force functor; the functor's own `scaled` form where it
+// has one.
+template <class Force, std::size_t J, class V>
+inline vec3<V> scaled_force(Force& force, stage_index<J> j, const vec3<V>& r, const V& h) noexcept {
+    if constexpr (requires { force.scaled(j, r, h); })
+        return force.scaled(j, r, h);
+    else
+        return h * force(j, r);
+}
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

@@ -20,16 +20,20 @@
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
 // What a step's start state gives every Kepler solve of that step.
+// It refers to the start state (which must outlive it) instead of copying it.
 template <class V>
 struct kepler_start {
-    vec3<V> r0, v0;
+    const vec3<V>* position;
+    const vec3<V>* velocity;
+    const vec3<V>& r0() const noexcept { return *position; }
+    const vec3<V>& v0() const noexcept { return *velocity; }
     V r0_norm;
     V inv_r0;       // 1 / r0
     V sigma0;       // r0.v0 / sqrt(mu)
     V v0_sq;        // |v0|^2
     V alpha;        // 2/r0 - v0^2/mu = 1/a (negative for hyperbolas)
     V one_minus_alpha_r0;
-    V revolutions_per_second;  // n / (2 pi) for elliptic lanes, 0 otherwise
+    V revolutions_per_second_sq;  // (n / (2 pi))^2 for elliptic lanes, 0 otherwise
     double sqrt_mu, inv_sqrt_mu;
 };
 
@@ -37,8 +41,8 @@ template <class V>
 inline kepler_start<V> make_kepler_start(const vec3<V>& r0, const vec3<V>& v0, double mu) noexcept {
     using L = lane_ops<V>;
     kepler_start<V> k;
-    k.r0 = r0;
-    k.v0 = v0;
+    k.position = &r0;
+    k.velocity = &v0;
     k.sqrt_mu = std::sqrt(mu);
     k.inv_sqrt_mu = 1.0 / k.sqrt_mu;
     k.r0_norm = L::sqrt(norm2(r0));
@@ -47,23 +51,34 @@ inline kepler_start<V> make_kepler_start(const vec3<V>& r0, const vec3<V>& v0, d
     k.v0_sq = norm2(v0);
     k.alpha = L::fma(V(2.0), k.inv_r0, -k.v0_sq * V(1.0 / mu));
     k.one_minus_alpha_r0 = L::fma(-k.alpha, k.r0_norm, V(1.0));
-    // n / (2 pi) = sqrt(mu alpha^3) / (2 pi): whole revolutions are dropped.
-    const V n = V(k.sqrt_mu) * (k.alpha * L::sqrt(L::abs(k.alpha)));
-    k.revolutions_per_second = L::select(k.alpha > V(0.0), n * V(1.0 / (2.0 * 3.14159265358979323846)), V(0.0));
+    // (n / (2 pi))^2 = mu alpha^3 / (4 pi^2): whole revolutions are dropped
+    // (its root is only taken when some lane has one).
+    constexpr double inv_two_pi = 1.0 / (2.0 * 3.14159265358979323846);
+    k.revolutions_per_second_sq =
+        L::select(k.alpha > V(0.0), V(mu * inv_two_pi * inv_two_pi) * (k.alpha * k.alpha * k.alpha), V(0.0));
     return k;
 }
 
-// dt with whole revolutions of elliptic lanes dropped (same position, smaller
-// chi). The period is only formed when some lane has a revolution to drop:
-// for the others fma(-0, period, dt) is dt exactly, so no lane's result
-// depends on whether it was formed.
+// Whether dt covers more than half a revolution, |dt| n / (2 pi) > 1/2
+// (squared: no root): only such lanes have a whole revolution to drop.
 template <class V>
-inline V without_revolutions(const kepler_start<V>& k, const V& dt, V* revolutions_out = nullptr) noexcept {
+inline typename lane_ops<V>::mask beyond_half_revolution(const kepler_start<V>& k, const V& dt) noexcept {
+    return (dt * dt) * k.revolutions_per_second_sq > V(0.25);
+}
+
+// dt with whole revolutions of elliptic lanes dropped (same position, smaller
+// chi). Only lanes beyond half a revolution (decided without a root, per
+// lane) drop any; the period is only formed when some lane of the batch is
+// one, and the others keep dt exactly, so no lane's result depends on whether
+// it was formed.
+template <class V>
+inline V without_revolutions(const kepler_start<V>& k, const V& dt) noexcept {
     using L = lane_ops<V>;
-    const V revolutions = L::nearbyint(dt * k.revolutions_per_second);
-    if (revolutions_out) *revolutions_out = revolutions;
-    if (!L::any(revolutions != V(0.0))) return dt;
-    const V period = L::select(revolutions != V(0.0), V(1.0) / k.revolutions_per_second, V(0.0));
+    const auto beyond = beyond_half_revolution(k, dt);
+    if (!L::any(beyond)) return dt;
+    const V rps = L::sqrt(k.revolutions_per_second_sq);
+    const V revolutions = L::select(beyond, L::nearbyint(dt * rps), V(0.0));
+    const V period = L::select(revolutions != V(0.0), V(1.0) / rps, V(0.0));
     return L::fma(-revolutions, period, dt);
 }
 
@@ -77,9 +92,10 @@ struct universal_functions {
 };
 
 template <class V>
-inline universal_functions<V> universal_at(const kepler_start<V>& k, const V& chi) noexcept {
+inline universal_functions<V> universal_at(const kepler_start<V>& k, const V& chi,
+                                           const typename lane_ops<V>::mask& care) noexcept {
     const V chi2 = chi * chi;
-    const stumpff_values<V> c = stumpff(k.alpha * chi2);
+    const stumpff_values<V> c = stumpff(k.alpha * chi2, care);
     return {c.c0, chi * c.c1, chi2 * c.c2, chi2 * chi * c.c3};
 }
 
@@ -136,7 +152,7 @@ template <class V>
 inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexcept {
     using L = lane_ops<V>;
     const V inf(1.0 / 0.0);
-    const universal_functions<V> u = universal_at(k, s.chi);
+    const universal_functions<V> u = universal_at(k, s.chi, s.running);
     const V f = L::fma(k.r0_norm, u.u1, L::fma(k.sigma0, u.u2, u.u3 - s.scaled_dt));
     const V r = L::fma(k.r0_norm, u.u0, L::fma(k.sigma0, u.u1, u.u2));
     const V dr = L::fma(k.sigma0, u.u0, k.one_minus_alpha_r0 * u.u1);
@@ -179,14 +195,14 @@ inline kepler_state<V> kepler_finish(const kepler_start<V>& k, const kepler_sear
     const V f = L::fma(-u.u2, k.inv_r0, V(1.0)) * failed;
     const V g = L::fma(-u.u3, V(k.inv_sqrt_mu), s.dt);
     kepler_state<V> out;
-    out.r = fma3(f, k.r0, g * k.v0);
+    out.r = fma3(f, k.r0(), g * k.v0());
     out.r_norm = L::fma(k.r0_norm, u.u0, L::fma(k.sigma0, u.u1, u.u2));
     out.inv_r = V(1.0) / out.r_norm;
     out.chi = s.chi;
     if constexpr (NeedVelocity) {
         const V fdot = (V(-k.sqrt_mu) * u.u1) * (k.inv_r0 * out.inv_r);
         const V gdot = L::fma(-u.u2, out.inv_r, V(1.0));
-        out.v = fma3(fdot, k.r0, gdot * k.v0);
+        out.v = fma3(fdot, k.r0(), gdot * k.v0());
     }
     return out;
 }

@@ -7,6 +7,7 @@
 // is the acceleration at stage j (see force_models.hpp).
 #pragma once
 
+#include "force_models.hpp"
 #include "lane_math.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
@@ -25,6 +26,16 @@ inline vec3<V> weighted_sum(const W& w, const vec3<V>* k) noexcept {
         }
     });
     return sum;
+}
+
+// c v for a coefficient known at compile time; v itself for c = 1 (the
+// product is exact then, so leaving it out changes no bit).
+template <double C, class V>
+inline vec3<V> times(const vec3<V>& v) noexcept {
+    if constexpr (C == 1.0)
+        return v;
+    else
+        return V(C) * v;
 }
 
 // The same method in Nystrom form. The acceleration depends on the position
@@ -59,6 +70,14 @@ struct nystrom_coefficients {
     }();
 };
 
+// The start state of a deviation integrated from rest (Encke's method: d = 0
+// and d' = 0 at the step start, kernels/encke.hpp): the stage sums lose their
+// r and v terms, and a stage whose position is then exactly zero - stages 0
+// and 1 of every tableau, where (A^2)_jk = 0 - asks the force functor for its
+// value at rest instead of evaluating it at d = 0. Same bits as the general
+// stage with r = v = 0 (up to the sign of zeros).
+struct from_rest {};
+
 template <const auto& T>
 struct rk_step {
     static constexpr std::size_t evaluations = T.stages;
@@ -73,21 +92,42 @@ struct rk_step {
     static void stage(const vec3<V>& r, const vec3<V>& v, const V& h, Force& force,
                       scratch<V>& s) noexcept {
         if constexpr (J == 0) {
-            s.kv[0] = h * force(stage_index<J>{}, r);
+            s.kv[0] = scaled_force(force, stage_index<J>{}, r, h);
         } else {
             // The increment is formed first and added to r last, so the small
             // terms are not rounded against |r|.
-            vec3<V> increment = V(N.row_sum[J]) * v;
+            vec3<V> increment = times<N.row_sum[J]>(v);
             if constexpr (J > 1) increment = increment + weighted_sum<J - 1>(N.a2[J], s.kv);
-            s.kv[J] = h * force(stage_index<J>{}, fma3(h, increment, r));
+            s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(h, increment, r), h);
         }
     }
 
     template <class V>
     static void finish(vec3<V>& r, vec3<V>& v, const V& h, const scratch<V>& s) noexcept {
-        const vec3<V> increment = V(N.b_sum) * v + weighted_sum<T.stages>(N.ba, s.kv);
+        const vec3<V> increment = times<N.b_sum>(v) + weighted_sum<T.stages>(N.ba, s.kv);
         r = fma3(h, increment, r);
         v = v + weighted_sum<T.stages>(T.b, s.kv);
+    }
+
+    template <std::size_t J>
+    static constexpr bool at_rest() {
+        for (std::size_t k = 0; k < J; ++k)
+            if (N.a2[J][k] != 0.0) return false;
+        return true;
+    }
+
+    template <std::size_t J, class V, class Force>
+    static void stage(from_rest, const V& h, Force& force, scratch<V>& s) noexcept {
+        if constexpr (at_rest<J>())
+            s.kv[J] = force.scaled_at_rest(stage_index<J>{}, h);
+        else
+            s.kv[J] = scaled_force(force, stage_index<J>{}, h * weighted_sum<J - 1>(N.a2[J], s.kv), h);
+    }
+
+    template <class V>
+    static void finish(from_rest, vec3<V>& r, vec3<V>& v, const V& h, const scratch<V>& s) noexcept {
+        r = h * weighted_sum<T.stages>(N.ba, s.kv);
+        v = weighted_sum<T.stages>(T.b, s.kv);
     }
 };
 

@@ -27,7 +27,7 @@ inline constexpr double stumpff_series_limit = 0.5;
 inline constexpr int stumpff_max_quarterings = 40;
 
 template <class V>
-inline stumpff_values<V> stumpff(const V& psi) noexcept {
+inline stumpff_values<V> stumpff_any(const V& psi) noexcept {
     using L = lane_ops<V>;
     V z = psi;
     V quarterings(0.0);
@@ -80,6 +80,37 @@ inline stumpff_values<V> stumpff(const V& psi) noexcept {
              L::select(m, c3n, c.c3)};
     }
     return c;
+}
+
+// Short arcs (|psi| <= 1e-2: a step of up to ~1/60 of an orbit, every LEO
+// step below a minute) need five terms of each series: the first omitted,
+// psi^5/12! and psi^5/13!, is below 5e-19 of c2 and c3.
+inline constexpr double stumpff_short_limit = 1e-2;
+
+template <class V>
+inline stumpff_values<V> stumpff_short(const V& psi) noexcept {
+    using L = lane_ops<V>;
+    const V minus_z = -psi;
+    const V c2 = L::fma(L::fma(L::fma(L::fma(minus_z, V(1.0 / 3628800), V(1.0 / 40320)), minus_z, V(1.0 / 720)),
+                               minus_z, V(1.0 / 24)),
+                        minus_z, V(1.0 / 2));
+    const V c3 = L::fma(L::fma(L::fma(L::fma(minus_z, V(1.0 / 39916800), V(1.0 / 362880)), minus_z, V(1.0 / 5040)),
+                               minus_z, V(1.0 / 120)),
+                        minus_z, V(1.0 / 6));
+    return {L::fma(minus_z, c2, V(1.0)), L::fma(minus_z, c3, V(1.0)), c2, c3};
+}
+
+// Each lane by its own |psi|: the short series, or the general evaluation
+// (which the batch only computes when one of the lanes it cares about needs it).
+template <class V>
+inline stumpff_values<V> stumpff(const V& psi, const typename lane_ops<V>::mask& care) noexcept {
+    using L = lane_ops<V>;
+    const auto short_arc = L::abs(psi) <= V(stumpff_short_limit);
+    const stumpff_values<V> s = stumpff_short(psi);
+    if (L::all(short_arc || !care)) return s;
+    const stumpff_values<V> a = stumpff_any(psi);
+    return {L::select(short_arc, s.c0, a.c0), L::select(short_arc, s.c1, a.c1), L::select(short_arc, s.c2, a.c2),
+            L::select(short_arc, s.c3, a.c3)};
 }
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

@@ -189,6 +189,49 @@ TEST_CASE("stabilised steps with Moon and Sun stay close to a fine Cowell refere
     }
 }
 
+// Battin's central term is a polynomial in q for |q| <= 1e-4 and the closed
+// form beyond (kernels/encke.hpp). A lane thrusting outwards at 0.5 m/s^2
+// (its deviation reaches ~900 m, mostly radial, within a 60 s step: q up to
+// ~3e-4) takes the closed form, a gently thrusting one (1e-3 m/s^2) never;
+// both must follow a fine Cowell run (20 minutes: the strong thrust would
+// bring the lane down within 40), and each lane's result must be its own.
+TEST_CASE("stabilised thrusting lanes follow a fine Cowell reference, each on its own", "[encke]") {
+    const double mu = constants::mu_earth;
+    const cartesian_state leo = to_cartesian({6878e3, 0.001, 0.9, 0.3, 0.5, 0.1}, mu);
+    const Eigen::Vector3d thrust[2] = {0.5 * leo.r.normalized(), 1e-3 * leo.r.normalized()};
+    swarm_state pair(2);
+    for (std::size_t i = 0; i < 2; ++i) {
+        pair.set_lane(i, leo.r, leo.v);
+        pair.set_extra_acceleration(i, thrust[i]);
+    }
+    const double duration = 1200.0;
+    swarm_state reference = pair;
+    propagator(two_body_options(method_id::rk8, stabilise_mode::off)).propagate(reference, 0.0, duration, 1.0);
+    swarm_state stabilised = pair;
+    propagator(two_body_options(method_id::rk8, stabilise_mode::always)).propagate(stabilised, 0.0, duration, 60.0);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const double moved = (reference.position(i) - kepler_propagate(leo, mu, duration).r).norm();
+        const double err = position_error(stabilised, i, reference.position(i));
+        INFO("lane " << i << ": thrust moved it " << moved << " m off the Kepler orbit; stabilised RK8 at 60 s is "
+                     << err << " m from Cowell RK8 at 1 s");
+        CHECK(stabilised.status(i) == lane_status::ok);
+        CHECK(moved > 100.0);
+        // RK8's error on the deviation at 60 s (n h = 0.07) is ~1e-6 m here
+        // (measured), far below a millimetre.
+        CHECK(err < 1e-3);
+    }
+    SECTION("each lane alone gets the same bits") {
+        for (std::size_t i = 0; i < 2; ++i) {
+            swarm_state alone(1);
+            alone.set_lane(0, leo.r, leo.v);
+            alone.set_extra_acceleration(0, thrust[i]);
+            propagator(two_body_options(method_id::rk8, stabilise_mode::always)).propagate(alone, 0.0, duration, 60.0);
+            CHECK(alone.position(0) == stabilised.position(i));
+            CHECK(alone.velocity(0) == stabilised.velocity(i));
+        }
+    }
+}
+
 TEST_CASE("the stabilised path gives the same bits on every fused ISA", "[encke][isa]") {
     swarm_state population = test::mixed_population(203, 11);
     propagator_options o;
