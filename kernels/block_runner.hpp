@@ -275,6 +275,11 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
     kepler_start<V> start[T];
     mask stabilised[T];
     bool any_cowell[T], any_stabilised[T];
+    // Batches whose stabilised lanes feel nothing but the central body (two-body
+    // kernel, a0 = 0, no attitude to couple): their deviation stays exactly
+    // zero, so they skip its integration and the interior references - every
+    // K_j would be +-0 and the result is the reference's end point either way.
+    bool pure_kepler[T];
     std::size_t lane[T * W];
     // (The translational tile size also with attitude: plain batches of a mixed
     // run keep their latency hiding.)
@@ -295,6 +300,8 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                 retire_unhealthy(b[t], lane_health<V>{finite, finite || !finite});
                 at[t].any = L::any(b[t].alive && at[t].a.has);
             }
+            pure_kepler[t] = NB == 0 && !with_attitude &&
+                             !L::any(b[t].a0.x != V(0.0) || b[t].a0.y != V(0.0) || b[t].a0.z != V(0.0));
         }
         for (std::size_t n = 0; any && n < block.n_steps; ++n) {
             const V h(block.h[n]);
@@ -312,8 +319,8 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                     any_stabilised[t] = L::any(stabilised[t]);
                     any_cowell[t] = L::any(b[t].alive && !stabilised[t]);
                 }
-                make_encke_references<E, stage_fractions<M>>(start, stabilised, any_stabilised, batches, h,
-                                                             block.mu_central, reference);
+                make_encke_references<E, stage_fractions<M>>(start, stabilised, any_stabilised, pure_kepler, batches,
+                                                             h, block.mu_central, reference);
             }
             static_for<E>([&](auto j) {
                 constexpr std::size_t J = decltype(j)::value;
@@ -325,7 +332,7 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                         position = force.last_position;
                     }
                     if constexpr (Stabilise) {
-                        if (any_stabilised[t]) {
+                        if (any_stabilised[t] && !pure_kepler[t]) {
                             encke_force<NB, V, E, stage_fractions<M>> force{b[t].r, b[t].a0, st, &reference[t], stabilised[t],
                                                                             b[t].h_a0};
                             deviation_stage<Step, J>(h, force, deviation[t]);
@@ -344,8 +351,8 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                 vec3<V> v1 = b[t].v;
                 if (!Stabilise || any_cowell[t]) Step::finish(r1, v1, h, s[t]);
                 if (Stabilise && any_stabilised[t]) {
-                    vec3<V> dr, dv;
-                    deviation_finish<Step>(dr, dv, h, deviation[t]);
+                    vec3<V> dr{V(0.0), V(0.0), V(0.0)}, dv = dr;
+                    if (!pure_kepler[t]) deviation_finish<Step>(dr, dv, h, deviation[t]);
                     // Rectification: the new osculating state.
                     r1 = select3(stabilised[t], reference[t].r_end + dr, r1);
                     v1 = select3(stabilised[t], reference[t].v_end + dv, v1);

@@ -101,11 +101,12 @@ constexpr quintic_hermite_weights quintic_hermite(double s) {
 
 // The references of a tile's batches for one step. The end solves of all
 // batches are iterated in lockstep (batch-inner), so their latency chains
-// overlap. any[t]: batch t has a stabilised lane; active[t]: which.
+// overlap. any[t]: batch t has a stabilised lane; active[t]: which;
+// end_only[t]: only the end point is needed (no deviation to integrate).
 template <std::size_t E, const std::array<double, E>& C, class V, std::size_t T>
 inline void make_encke_references(const kepler_start<V> (&k)[T], const typename lane_ops<V>::mask (&active)[T],
-                                  const bool (&any)[T], std::size_t batches, const V& h, double mu,
-                                  encke_reference<V, E> (&ref)[T]) noexcept {
+                                  const bool (&any)[T], const bool (&end_only)[T], std::size_t batches,
+                                  const V& h, double mu, encke_reference<V, E> (&ref)[T]) noexcept {
     using L = lane_ops<V>;
     constexpr auto first = first_same_time(C);
     kepler_search<V> search[T];
@@ -128,6 +129,7 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
         const kepler_state<V> end = kepler_finish<true>(k[t], search[t]);
         ref[t].r_end = end.r;
         ref[t].v_end = end.v;
+        if (end_only[t]) continue;
         const V inv_r0_3 = k[t].inv_r0 * k[t].inv_r0 * k[t].inv_r0;
         const V inv_r1_3 = end.inv_r * end.inv_r * end.inv_r;
         const V h_sq = h * h;
