@@ -156,8 +156,6 @@ inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexce
     const V f = L::fma(k.r0_norm, u.u1, L::fma(k.sigma0, u.u2, u.u3 - s.scaled_dt));
     const V r = L::fma(k.r0_norm, u.u0, L::fma(k.sigma0, u.u1, u.u2));
     const V dr = L::fma(k.sigma0, u.u0, k.one_minus_alpha_r0 * u.u1);
-    s.lo = L::select(s.running && f < V(0.0), L::max(s.lo, s.chi), s.lo);
-    s.hi = L::select(s.running && f > V(0.0), L::select(s.hi < s.chi, s.hi, s.chi), s.hi);
     // dchi = 5 F / (F' + sign(F') sqrt(|16 F'^2 - 20 F F''|)), F' = r > 0.
     const V disc = L::abs(L::fma(V(16.0) * r, r, V(-20.0) * f * dr));
     const V step = (V(5.0) * f) / (r + L::sqrt(disc));
@@ -173,6 +171,15 @@ inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexce
                                          L::fma(u.u2, d, L::fma(u.u1, half_d2, u.u3))};
     s.last = {L::select(done, carried.u0, s.last.u0), L::select(done, carried.u1, s.last.u1),
               L::select(done, carried.u2, s.last.u2), L::select(done, carried.u3, s.last.u3)};
+    // Every lane still running stops now (the usual case with a good guess):
+    // the bracket is not needed again, and a stopping lane takes next anyway.
+    if (L::all(done || !s.running)) {
+        s.chi = L::select(s.running, next, s.chi);
+        s.running = s.running && !done;
+        return false;
+    }
+    s.lo = L::select(s.running && f < V(0.0), L::max(s.lo, s.chi), s.lo);
+    s.hi = L::select(s.running && f > V(0.0), L::select(s.hi < s.chi, s.hi, s.chi), s.hi);
     // Outside the bracket (or not finite): bisect, or expand an open side.
     // (The ends count as inside: a step below half an ulp returns chi itself.)
     const auto inside = (next >= s.lo) && (next <= s.hi);
