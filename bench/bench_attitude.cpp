@@ -1,7 +1,14 @@
 // Cost of the coupled orbit-attitude propagation (SPEC section 5) against the
 // orbit alone, per object-step. Reference (issue 4): coupled RK4 at most 3x
 // the linear-only RK4 with the same bodies (65,536 objects, one thread,
-// two-body gravity, gravity-gradient torque on).
+// gravity-gradient torque on). Every case names its stabilisation mode: the
+// primary comparison is stabilise = off (Cowell) for both, two-body and
+// Earth+Moon+Sun; with the default (automatic) these 10 s LEO steps are taken
+// stabilised (Encke), reported as a second figure. Compare the two of a pair
+// from the same run, interleaved (a shared machine's load shifts within
+// seconds), e.g.
+//   bench_attitude --benchmark_repetitions=11 --benchmark_enable_random_interleaving=true
+//                  --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -36,30 +43,41 @@ swarm_state population(std::size_t n, int attitude) {
     return s;
 }
 
-// Args: method, objects, attitude (0, 1, 2 as above), isa.
+// Args: method, objects, attitude (0, 1, 2 as above), isa, stabilise mode,
+// third bodies (0: two-body, 1: Earth+Moon+Sun).
 void bm_attitude(benchmark::State& bs) {
     const auto m = static_cast<method_id>(bs.range(0));
     const auto n = static_cast<std::size_t>(bs.range(1));
     const int attitude = int(bs.range(2));
     const auto which = static_cast<isa>(bs.range(3));
+    const auto stabilise = static_cast<stabilise_mode>(bs.range(4));
+    const bool third_bodies = bs.range(5) != 0;
     propagator_options opt;
-    if (!bench::options_for(bs, m, which, 1, false, opt)) return;
+    if (!bench::options_for(bs, m, which, 1, third_bodies, opt)) return;
+    opt.stabilise = stabilise;
     const propagator prop(opt);
     swarm_state s = population(n, attitude);
     bench::time_propagation(bs, prop, s);
-    bs.SetLabel(std::string(method(m).name) + " " + std::string(isa_name(which)) +
-                (attitude == 1 ? " orbit+attitude" : attitude == 2 ? " orbit only, attitude arrays" : " orbit only"));
+    bs.SetLabel(std::string(method(m).name) + " " + std::string(isa_name(which)) + " stabilise=" +
+                stabilise_mode_name(stabilise) + (third_bodies ? " Earth+Moon+Sun" : " two-body") +
+                (attitude == 1   ? " orbit+attitude"
+                 : attitude == 2 ? " orbit only, attitude arrays"
+                                 : " orbit only"));
 }
 
 void cases(benchmark::internal::Benchmark* b) {
-    for (const int which : {int(isa::avx512), int(isa::scalar)}) {
-        b->Args({int(method_id::rk4), 65536, 0, which});
-        b->Args({int(method_id::rk4), 65536, 1, which});
-    }
-    b->Args({int(method_id::rk4), 65536, 2, int(isa::avx512)});
+    const int rk4 = int(method_id::rk4), avx512 = int(isa::avx512);
+    const int off = int(stabilise_mode::off), automatic = int(stabilise_mode::automatic);
+    // The primary pairs (Cowell), then the stabilised ones (the default mode).
+    for (const int mode : {off, automatic})
+        for (const int bodies : {0, 1})
+            for (const int attitude : {0, 1}) b->Args({rk4, 65536, attitude, avx512, mode, bodies});
+    b->Args({rk4, 65536, 0, int(isa::scalar), off, 0});
+    b->Args({rk4, 65536, 1, int(isa::scalar), off, 0});
+    b->Args({rk4, 65536, 2, avx512, off, 0});
     for (const method_id m : {method_id::rk8, method_id::q, method_id::sy4}) {
-        b->Args({int(m), 65536, 0, int(isa::avx512)});
-        b->Args({int(m), 65536, 1, int(isa::avx512)});
+        b->Args({int(m), 65536, 0, avx512, off, 0});
+        b->Args({int(m), 65536, 1, avx512, off, 0});
     }
 }
 

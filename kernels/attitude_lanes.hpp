@@ -58,6 +58,11 @@ inline typename lane_ops<V>::mask load_attitude(const attitude_arrays& aa, const
     a.body.cyclic_ratio_inv = {m.y / m.z, m.z / m.x, m.x / m.y};
     a.body.torque = select3(a.has, torque, zero);
     a.body.damping = L::select(a.has, damping, V(0.0));
+    // (Quotients, not products with 1/I: one rounding each, once per block.)
+    const vec3<V>& t = a.body.torque;
+    a.body.euler_ratio = {(m.y - m.z) / m.x, (m.z - m.x) / m.y, (m.x - m.y) / m.z};
+    a.body.torque_rate = {t.x / m.x, t.y / m.y, t.z / m.z};
+    a.body.damping_rate = {a.body.damping / m.x, a.body.damping / m.y, a.body.damping / m.z};
     return finite || !a.has;
 }
 

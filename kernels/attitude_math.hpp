@@ -11,8 +11,8 @@
 // Rotation vector theta: exp(theta) = (cos(phi/2), sin(phi/2) theta/phi), phi = |theta|.
 #pragma once
 
+#include "attitude_exp_series.hpp"
 #include "lane_math.hpp"
-#include "lane_trig.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
@@ -21,10 +21,17 @@ struct quat {
     V w, x, y, z;
 };
 
+// What the torque depends on besides the lane: the central body's GM and
+// whether the gravity-gradient torque (with its damping) is on.
+struct torque_model {
+    double mu;
+    bool gravity_gradient;
+};
+
 template <class V>
 inline vec3<V> cross(const vec3<V>& a, const vec3<V>& b) noexcept {
     using L = lane_ops<V>;
-    return {L::fma(a.y, b.z, -(a.z * b.y)), L::fma(a.z, b.x, -(a.x * b.z)), L::fma(a.x, b.y, -(a.y * b.x))};
+    return {L::fms(a.y, b.z, a.z * b.y), L::fms(a.z, b.x, a.x * b.z), L::fms(a.x, b.y, a.y * b.x)};
 }
 
 template <class V>
@@ -36,65 +43,63 @@ inline vec3<V> hadamard(const vec3<V>& a, const vec3<V>& b) noexcept {
 template <class V>
 inline quat<V> operator*(const quat<V>& a, const quat<V>& b) noexcept {
     using L = lane_ops<V>;
-    return {L::fma(a.w, b.w, -L::fma(a.x, b.x, L::fma(a.y, b.y, a.z * b.z))),
-            L::fma(a.w, b.x, L::fma(a.x, b.w, L::fma(a.y, b.z, -(a.z * b.y)))),
-            L::fma(a.w, b.y, L::fma(a.y, b.w, L::fma(a.z, b.x, -(a.x * b.z)))),
-            L::fma(a.w, b.z, L::fma(a.z, b.w, L::fma(a.x, b.y, -(a.y * b.x))))};
+    return {L::fms(a.w, b.w, L::fma(a.x, b.x, L::fma(a.y, b.y, a.z * b.z))),
+            L::fma(a.w, b.x, L::fma(a.x, b.w, L::fms(a.y, b.z, a.z * b.y))),
+            L::fma(a.w, b.y, L::fma(a.y, b.w, L::fms(a.z, b.x, a.x * b.z))),
+            L::fma(a.w, b.z, L::fma(a.z, b.w, L::fms(a.x, b.y, a.y * b.x)))};
 }
 
 // q / |q|: the renormalisation after every step (rounding makes |q| drift).
-// (One Newton step for 1/sqrt(|q|^2) from 1 would save the square root and
-// the division, but rounds 1.5 - |q|^2/2 with a bias at 1 - 1 ulp, measured as
-// a slow drift of SY6's Jacobi integral in tests/test_attitude_gravity_gradient.cpp.)
+// q is a unit quaternion to a few ulps here (a product of unit quaternions;
+// the driver admits |q| within 1e-6 of 1), so with d = |q|^2 - 1 (exact:
+// Sterbenz) the series 1/sqrt(1 + d) = 1 + c, c = -d/2 + 3 d^2/8 - O(d^3),
+// is exact to rounding (d^3 < 1e-17), and each component is corrected by
+// q_i + c q_i, one fused rounding - no square root or division.
+// (Scaling by a rounded factor 1 + c instead, e.g. one Newton step
+// 1.5 - |q|^2/2, rounds the factor to the grid at 1, whose spacing differs
+// below and above 1: a bias, measured as a slow drift of SY6's Jacobi
+// integral in tests/test_attitude_gravity_gradient.cpp.)
 template <class V>
 inline quat<V> normalised(const quat<V>& q) noexcept {
     using L = lane_ops<V>;
-    const V n2 = L::fma(q.w, q.w, L::fma(q.x, q.x, L::fma(q.y, q.y, q.z * q.z)));
-    const V inv = V(1.0) / L::sqrt(n2);
-    return {q.w * inv, q.x * inv, q.y * inv, q.z * inv};
+    const V d = L::fma(q.w, q.w, L::fma(q.x, q.x, L::fma(q.y, q.y, q.z * q.z))) - V(1.0);
+    const V c = d * L::fma(d, V(3.0 / 8.0), V(-0.5));
+    return {L::fma(q.w, c, q.w), L::fma(q.x, c, q.x), L::fma(q.y, c, q.y), L::fma(q.z, c, q.z)};
 }
 
 // R(q)^T v: an inertial vector in body axes. With u the vector part of q and
-// t = 2 u x v:  R^T v = v - w t + u x t  (R v = v + w t + u x t).
+// t = u x v:  R^T v = v + 2 (u x t - w t)  (R v = v + 2 (u x t + w t)).
 template <class V>
 inline vec3<V> to_body(const quat<V>& q, const vec3<V>& v) noexcept {
     using L = lane_ops<V>;
     const vec3<V> u{q.x, q.y, q.z};
-    const vec3<V> t = V(2.0) * cross(u, v);
+    const vec3<V> t = cross(u, v);
     const vec3<V> ut = cross(u, t);
-    return {L::fma(-q.w, t.x, v.x + ut.x), L::fma(-q.w, t.y, v.y + ut.y), L::fma(-q.w, t.z, v.z + ut.z)};
+    const vec3<V> s{L::fnma(q.w, t.x, ut.x), L::fnma(q.w, t.y, ut.y), L::fnma(q.w, t.z, ut.z)};
+    return fma3(V(2.0), s, v);
 }
 
-// exp(theta) and the coefficient c(phi) of dexp^-1 (below), from one sincos.
-//   exp(theta) = (cos(phi/2), [sin(phi/2)/phi] theta)
-//   c(phi)     = (1 - (phi/2) cot(phi/2)) / phi^2
-// Both via inv = 1/(phi^2 sin(phi/2)): sin(phi/2)/phi = sin^2(phi/2) phi inv,
-// c = (sin(phi/2) - (phi/2) cos(phi/2)) inv. For phi < 1e-2 the closed forms
-// lose digits (c) or divide 0 by 0 (phi = 0), so the Taylor series take over:
-//   sin(phi/2)/phi = 1/2 - phi^2/48 + phi^4/3840,
-//   c = 1/12 + phi^2/720 + phi^4/30240   (x cot x = 1 - x^2/3 - x^4/45 - 2x^6/945),
-// truncated below 1e-17 relative there. c is singular at phi = 2 pi, where
-// the rotation-vector coordinates themselves are (a step that turns a body by
-// a full revolution per stage is far outside any method's accuracy anyway).
+// exp(theta) = (cos(phi/2), [sin(phi/2)/phi] theta), and the coefficient c(phi)
+// of dexp^-1 (below); both from power series in phi^2 (attitude_exp_series.hpp).
+// c is singular at phi = 2 pi, where the rotation-vector coordinates themselves
+// are (a step that turns a body by a full revolution per stage is far outside
+// any method's accuracy anyway).
 template <class V>
 struct rotation_exp {
     quat<V> e;
     V dexp_c;
 };
 
-template <class V>
+template <bool WithC = true, class V>
 inline rotation_exp<V> exp_map(const vec3<V>& theta) noexcept {
-    using L = lane_ops<V>;
-    const V phi2 = norm2(theta);
-    const V phi = L::sqrt(phi2);
-    const sin_cos<V> half = lane_sincos(V(0.5) * phi);
-    const V inv = V(1.0) / (phi2 * half.s);
-    const auto small = phi2 < V(1e-4);
-    const V sinc_series = L::fma(phi2, L::fma(phi2, V(1.0 / 3840.0), V(-1.0 / 48.0)), V(0.5));
-    const V c_series = L::fma(phi2, L::fma(phi2, V(1.0 / 30240.0), V(1.0 / 720.0)), V(1.0 / 12.0));
-    const V sinc = L::select(small, sinc_series, half.s * half.s * phi * inv);
-    const V c = L::select(small, c_series, L::fma(V(-0.5) * phi, half.c, half.s) * inv);
-    return {{half.c, sinc * theta.x, sinc * theta.y, sinc * theta.z}, c};
+    const exp_coefficients<V> k = exp_coefficients_of<WithC>(norm2(theta));
+    return {{k.cos_half, k.sinc_half * theta.x, k.sinc_half * theta.y, k.sinc_half * theta.z}, k.dexp_c};
+}
+
+// The orientation q exp(theta) alone.
+template <class V>
+inline quat<V> rotated(const quat<V>& q, const vec3<V>& theta) noexcept {
+    return q * exp_map<false>(theta).e;
 }
 
 // The rotation-vector velocity theta' of q(t) = q_n exp(theta(t)) when the
@@ -118,45 +123,47 @@ struct rigid_body {
     // of attitude_symplectic.hpp rotates omega, not L = I omega, so that no
     // I (1/I) round trip per step biases omega.
     vec3<V> cyclic_ratio, cyclic_ratio_inv;
+    // Euler's equations divided by I, once per block (angular_acceleration):
+    // ((I2 - I3)/I1, (I3 - I1)/I2, (I1 - I2)/I3), tau0/I and d/I.
+    vec3<V> euler_ratio, torque_rate, damping_rate;
 };
 
-// What the torque depends on besides the lane: the central body's GM and
-// whether the gravity-gradient torque (with its damping) is on.
-struct torque_model {
-    double mu;
-    bool gravity_gradient;
-};
-
-// The torque in body axes other than the gyroscopic term:
-//   tau = tau0 + [ (3 mu / |r|^5) r_b x (I r_b) - d omega ]   (bracket only with gravity gradient)
+// omega' of the coupled system (technote eq. 10, f4): Euler's equations in
+// principal axes (technote eq. 8), I omega' = tau + (I omega) x omega, with
+//   tau = tau0 + [ (3 mu / |r|^5) r_b x (I r_b) - d omega ]   (bracket only with gravity gradient).
 // r_b = R^T r is the lane's position in body axes; with s = -r_b/|r| the unit
-// vector to the central body this is the issue's (3 mu/r^3) s x (I s). The
-// damping belongs to the gravity-gradient torque (technote section 5: "the
-// omega dependency arises from the inclusion of a damping term").
-template <class V>
-inline vec3<V> body_torque(const vec3<V>& r, const quat<V>& q, const vec3<V>& omega, const rigid_body<V>& b,
-                           const torque_model& m) noexcept {
+// vector to the central body the bracket's first term is the issue's
+// (3 mu/r^3) s x (I s). The damping belongs to the gravity-gradient torque
+// (technote section 5: "the omega dependency arises from the inclusion of a
+// damping term"). Both quadratic terms have the same shape per component,
+//   [(I omega) x omega]_1 = (I2 - I3) w2 w3,   [r_b x (I r_b)]_1 = (I3 - I2) r2 r3,
+// so, with e_1 = (I2 - I3)/I1 (cyclic) precomputed,
+//   omega'_1 = e_1 (w2 w3 - k r2 r3) + tau0_1/I1 - (d/I1) w1,   k = 3 mu/|r|^5.
+// (For an axially symmetric body e_1 is exactly 0: no rounded cancellation
+// of I2 w2 w3 against I3 w3 w2.) r5 = |r|^5, from the force functor
+// (force_models.hpp), which has |r|^2 and |r|^3 at hand.
+// orientation() gives the stage's q; it is called only when the torque
+// depends on it (gravity gradient), so torque-free runs never form it.
+template <class V, class Orientation>
+inline vec3<V> angular_acceleration(const vec3<V>& r, const V& r5, const Orientation& orientation,
+                                    const vec3<V>& omega, const rigid_body<V>& b,
+                                    const torque_model& m) noexcept {
     using L = lane_ops<V>;
-    if (!m.gravity_gradient) return b.torque;
-    const vec3<V> rb = to_body(q, r);
-    const V r2 = norm2(r);
-    const V k = V(3.0 * m.mu) / (r2 * r2 * L::sqrt(r2));
-    const vec3<V> gg = cross(rb, hadamard(b.inertia, rb));
-    return fma3(k, gg, fma3(-b.damping, omega, b.torque));
-}
-
-// Euler's equations in principal axes (technote eq. 8):
-//   I omega' = tau - omega x (I omega) = tau + (I omega) x omega.
-template <class V>
-inline vec3<V> euler_rates(const vec3<V>& omega, const vec3<V>& tau, const rigid_body<V>& b) noexcept {
-    return hadamard(b.inv_inertia, tau + cross(hadamard(b.inertia, omega), omega));
-}
-
-// omega' of the coupled system (technote eq. 10, f4).
-template <class V>
-inline vec3<V> angular_acceleration(const vec3<V>& r, const quat<V>& q, const vec3<V>& omega,
-                                    const rigid_body<V>& b, const torque_model& m) noexcept {
-    return euler_rates(omega, body_torque(r, q, omega, b, m), b);
+    const vec3<V>& e = b.euler_ratio;
+    vec3<V> quadratic{omega.y * omega.z, omega.z * omega.x, omega.x * omega.y};
+    vec3<V> linear = b.torque_rate;
+    if (m.gravity_gradient) {
+        const vec3<V> rb = to_body(orientation(), r);
+        const V k = V(3.0 * m.mu) / r5;
+        const vec3<V> krb = k * rb;
+        quadratic = {L::fnma(krb.y, rb.z, quadratic.x), L::fnma(krb.z, rb.x, quadratic.y),
+                     L::fnma(krb.x, rb.y, quadratic.z)};
+        const vec3<V>& d = b.damping_rate;
+        linear = {L::fnma(d.x, omega.x, linear.x), L::fnma(d.y, omega.y, linear.y),
+                  L::fnma(d.z, omega.z, linear.z)};
+    }
+    return {L::fma(e.x, quadratic.x, linear.x), L::fma(e.y, quadratic.y, linear.y),
+            L::fma(e.z, quadratic.z, linear.z)};
 }
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

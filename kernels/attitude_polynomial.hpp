@@ -33,16 +33,18 @@ struct attitude_linear {
     };
 
     template <std::size_t J, class V>
-    static void stage(const vec3<V>& r_stage, const attitude_batch<V>& a, const V& h, const torque_model& m,
-                      scratch<V>& s) noexcept {
+    static void stage(const vec3<V>& r_stage, const V& r5, const attitude_batch<V>& a, const V& h,
+                      const torque_model& m, scratch<V>& s) noexcept {
         const V half_h = V(0.5) * h;
         if constexpr (J == 0) {
-            s.alpha_n = angular_acceleration(r_stage, a.q, a.omega, a.body, m);
+            s.alpha_n = angular_acceleration(
+                r_stage, r5, [&]() -> const quat<V>& { return a.q; }, a.omega, a.body, m);
             s.theta = h * fma3(half_h, s.alpha_n, a.omega);
             s.d_omega = h * s.alpha_n;
         } else {
             const vec3<V> omega = a.omega + s.d_omega;
-            const vec3<V> alpha = angular_acceleration(r_stage, a.q * exp_map(s.theta).e, omega, a.body, m);
+            const vec3<V> alpha = angular_acceleration(
+                r_stage, r5, [&] { return rotated(a.q, s.theta); }, omega, a.body, m);
             s.d_omega = half_h * (s.alpha_n + alpha);
             s.theta = h * fma3(V(0.5), s.d_omega, a.omega);
         }
@@ -51,7 +53,7 @@ struct attitude_linear {
     template <class V>
     static void finish(const attitude_batch<V>& a, const V&, scratch<V>& s, quat<V>& q1,
                        vec3<V>& omega1) noexcept {
-        q1 = normalised(a.q * exp_map(s.theta).e);
+        q1 = normalised(rotated(a.q, s.theta));
         omega1 = a.omega + s.d_omega;
     }
 };
@@ -72,19 +74,22 @@ struct attitude_quadratic {
     };
 
     template <std::size_t J, class V>
-    static void stage(const vec3<V>& r_stage, const attitude_batch<V>& a, const V& h, const torque_model& m,
-                      scratch<V>& s) noexcept {
+    static void stage(const vec3<V>& r_stage, const V& r5, const attitude_batch<V>& a, const V& h,
+                      const torque_model& m, scratch<V>& s) noexcept {
         const V half_h = V(0.5) * h;
         if constexpr (J == 0) {
-            s.alpha_n = angular_acceleration(r_stage, a.q, a.omega, a.body, m);
+            s.alpha_n = angular_acceleration(
+                r_stage, r5, [&]() -> const quat<V>& { return a.q; }, a.omega, a.body, m);
         } else if constexpr (J == 1) {
             const vec3<V> theta = half_h * fma3(V(0.5) * half_h, s.alpha_n, a.omega);
             const vec3<V> omega = fma3(half_h, s.alpha_n, a.omega);
-            s.alpha_h = angular_acceleration(r_stage, a.q * exp_map(theta).e, omega, a.body, m);
+            s.alpha_h = angular_acceleration(
+                r_stage, r5, [&] { return rotated(a.q, theta); }, omega, a.body, m);
         } else {
             const vec3<V> theta = h * fma3(half_h, s.alpha_h, a.omega);
             const vec3<V> omega = fma3(h, fma3(V(2.0), s.alpha_h, V(-1.0) * s.alpha_n), a.omega);
-            s.alpha_end = angular_acceleration(r_stage, a.q * exp_map(theta).e, omega, a.body, m);
+            s.alpha_end = angular_acceleration(
+                r_stage, r5, [&] { return rotated(a.q, theta); }, omega, a.body, m);
         }
     }
 
@@ -95,7 +100,7 @@ struct attitude_quadratic {
         const vec3<V> d_omega = sixth_h * fma3(V(4.0), s.alpha_h, s.alpha_n + s.alpha_end);
         const vec3<V> commutator = (h * h * h * V(1.0 / 12.0)) * cross(a.omega, s.alpha_n);
         const vec3<V> theta = fma3(h, fma3(sixth_h, fma3(V(2.0), s.alpha_h, s.alpha_n), a.omega), commutator);
-        q1 = normalised(a.q * exp_map(theta).e);
+        q1 = normalised(rotated(a.q, theta));
         omega1 = a.omega + d_omega;
     }
 };

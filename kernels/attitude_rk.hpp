@@ -1,7 +1,9 @@
 // The rotational part of an explicit Runge-Kutta step: Runge-Kutta-Munthe-Kaas
 // (H. Munthe-Kaas, "Runge-Kutta methods on Lie groups", BIT 38 (1998) 92-111)
 // on the unit quaternions, with the exact exponential map and the exact
-// dexp^-1 of SU(2)/SO(3) (attitude_math.hpp).
+// dexp^-1 of SU(2)/SO(3) (attitude_math.hpp; exact to rounding: power series
+// for rotations up to 1 rad per stage, closed forms beyond,
+// attitude_exp_series.hpp).
 //
 // The orientation is written q(t) = q_n exp(theta(t)) with theta in R^3; theta
 // obeys an ordinary ODE, theta' = dexp^-1_{-theta}(omega), theta(t_n) = 0, to
@@ -33,25 +35,26 @@ struct attitude_rk {
     };
 
     template <std::size_t J, class V>
-    static void stage(const vec3<V>& r_stage, const attitude_batch<V>& a, const V& h, const torque_model& m,
-                      scratch<V>& s) noexcept {
+    static void stage(const vec3<V>& r_stage, const V& r5, const attitude_batch<V>& a, const V& h,
+                      const torque_model& m, scratch<V>& s) noexcept {
         if constexpr (J == 0) {
             s.k[0] = h * a.omega;
-            s.l[0] = h * angular_acceleration(r_stage, a.q, a.omega, a.body, m);
+            const auto q_n = [&]() -> const quat<V>& { return a.q; };
+            s.l[0] = h * angular_acceleration(r_stage, r5, q_n, a.omega, a.body, m);
         } else {
             const vec3<V> theta = weighted_sum<J>(T.a[J], s.k);
             const vec3<V> omega = a.omega + weighted_sum<J>(T.a[J], s.l);
             const rotation_exp<V> ex = exp_map(theta);
-            const quat<V> q = a.q * ex.e;
             s.k[J] = h * dexp_inverse(theta, omega, ex.dexp_c);
-            s.l[J] = h * angular_acceleration(r_stage, q, omega, a.body, m);
+            const auto q_j = [&] { return a.q * ex.e; };  // only the torque needs it
+            s.l[J] = h * angular_acceleration(r_stage, r5, q_j, omega, a.body, m);
         }
     }
 
     template <class V>
     static void finish(const attitude_batch<V>& a, const V&, scratch<V>& s, quat<V>& q1,
                        vec3<V>& omega1) noexcept {
-        q1 = normalised(a.q * exp_map(weighted_sum<T.stages>(T.b, s.k)).e);
+        q1 = normalised(rotated(a.q, weighted_sum<T.stages>(T.b, s.k)));
         omega1 = a.omega + weighted_sum<T.stages>(T.b, s.l);
     }
 };

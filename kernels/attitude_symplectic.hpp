@@ -75,7 +75,7 @@ struct attitude_composition {
         V& wa = axis_component<(Axis + 1) % 3>(s.omega);
         V& wb = axis_component<(Axis + 2) % 3>(s.omega);
         const V na = wa + L::fma(cm1, wa, sn * axis_component<Axis>(a.body.cyclic_ratio) * wb);
-        const V nb = wb + L::fma(cm1, wb, -(sn * axis_component<Axis>(a.body.cyclic_ratio_inv) * wa));
+        const V nb = wb + L::fms(cm1, wb, sn * axis_component<Axis>(a.body.cyclic_ratio_inv) * wa);
         wa = na;
         wb = nb;
     }
@@ -83,16 +83,14 @@ struct attitude_composition {
     // V(dt) with tau0 and the damping: q fixed, L kicked by the torque at r
     // (omega by the torque over I).
     template <class V>
-    static void kick(const vec3<V>& r, const attitude_batch<V>& a, const V& dt, const torque_model& m,
-                     scratch<V>& s) noexcept {
+    static void kick(const vec3<V>& r, const V& r5, const attitude_batch<V>& a, const V& dt,
+                     const torque_model& m, scratch<V>& s) noexcept {
         if (!m.gravity_gradient) {
             s.omega = fma3(dt, hadamard(a.body.inv_inertia, a.body.torque), s.omega);
             return;
         }
-        using L = lane_ops<V>;
         const vec3<V> rb = to_body(s.q, r);
-        const V r2 = norm2(r);
-        const V k = V(3.0 * m.mu) / (r2 * r2 * L::sqrt(r2));
+        const V k = V(3.0 * m.mu) / r5;
         const vec3<V> c = fma3(k, cross(rb, hadamard(a.body.inertia, rb)), a.body.torque);
         // The implicit midpoint step as an increment: omega' = omega + (dt c/I - 2x omega)/(1 + x),
         // x = k dt/2. (Dividing omega (1 - x) + dt c/I by the rounded 1 + x
@@ -105,8 +103,8 @@ struct attitude_composition {
     // Stage K: the rest of substep K-1 (T3, T2 halves), T1 (merged halves of
     // substeps K-1 and K), the start of substep K (T2, T3 halves), kick K.
     template <std::size_t K, class V>
-    static void stage(const vec3<V>& r_stage, const attitude_batch<V>& a, const V& h, const torque_model& m,
-                      scratch<V>& s) noexcept {
+    static void stage(const vec3<V>& r_stage, const V& r5, const attitude_batch<V>& a, const V& h,
+                      const torque_model& m, scratch<V>& s) noexcept {
         constexpr double w = C.w[K];
         if constexpr (K == 0) {
             s.q = a.q;
@@ -120,7 +118,7 @@ struct attitude_composition {
         }
         rotate_about_axis<1>(a, V(0.5 * w) * h, s);
         rotate_about_axis<2>(a, V(0.5 * w) * h, s);
-        kick(r_stage, a, V(w) * h, m, s);
+        kick(r_stage, r5, a, V(w) * h, m, s);
     }
 
     // The end of the last substep (T3, T2, T1 halves).

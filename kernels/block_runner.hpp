@@ -172,12 +172,12 @@ inline void accept_coupled_step(batch_state<V>& b, attitude_tile<AttStep, V>& at
 }
 
 // Batches per tile: as many as keep the tile's state and stage scratch within
-// ~24 KiB of L1 (between 2 and 16). (Stabilised batches also use a second
-// scratch and their reference orbit: they spill to L2, which their Kepler
-// solves hide.)
-template <class Step, class V>
+// ~24 KiB of L1 (between 2 and 16); Extra: the rotational registers of a batch
+// in the attitude kernel. (Stabilised batches also use a second scratch and
+// their reference orbit: they spill to L2, which their Kepler solves hide.)
+template <class Step, class V, std::size_t Extra = 0>
 constexpr std::size_t tile_batches() {
-    constexpr std::size_t bytes = sizeof(batch_state<V>) + sizeof(typename Step::template scratch<V>);
+    constexpr std::size_t bytes = sizeof(batch_state<V>) + sizeof(typename Step::template scratch<V>) + Extra;
     constexpr std::size_t fit = 24576 / bytes;
     return fit < 2 ? 2 : (fit > 16 ? 16 : fit);
 }
@@ -226,7 +226,7 @@ inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size
 // (no mode decision, none of the Encke code in the stage loop).
 // With AttStep (the attitude kernel) every translational stage j is followed
 // by the rotational stage j at the stage's absolute position (the force
-// functor's last_position, Cowell or Encke), in batches that have an
+// functor's last_position and last_r5, Cowell or Encke), in batches that have an
 // attitude lane.
 template <method_id M, int NB, class V, bool Stabilise, class AttStep>
 [[gnu::flatten]] std::size_t run_tiles(const lane_arrays& la, std::size_t begin, std::size_t end,
@@ -236,7 +236,8 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
     using Step = step_for<M>;
     using mask = typename L::mask;
     constexpr std::size_t W = L::width;
-    constexpr std::size_t T = tile_batches<Step, V>();
+    constexpr std::size_t attitude_bytes = with_attitude ? sizeof(attitude_tile<AttStep, V>) : 0;
+    constexpr std::size_t T = tile_batches<Step, V, attitude_bytes>();
     constexpr std::size_t E = Step::evaluations;
     batch_state<V> b[T];
     typename Step::template scratch<V> s[T];
@@ -246,8 +247,8 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
     mask stabilised[T];
     bool any_cowell[T], any_stabilised[T];
     std::size_t lane[T * W];
-    // (The translational tile size also with attitude: plain batches of a mixed
-    // run keep their latency hiding.)
+    // (With attitude the tile is sized with the rotational registers, so that
+    // it stays in L1 like the translational one.)
     attitude_tile<AttStep, V> at[T];
     const torque_model torques{block.mu_central, block.gravity_gradient};
     const vec3<V> zero{V(0.0), V(0.0), V(0.0)};
@@ -284,10 +285,12 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                 constexpr std::size_t J = decltype(j)::value;
                 for (std::size_t t = 0; t < batches; ++t) {
                     vec3<V> position = b[t].r;  // the stage's absolute position, for the torque (set below)
+                    V position_r5 = V(1.0);     // |position|^5
                     if (any_cowell[t]) {
                         cowell_force<NB, V> force{b[t].a0, st, block.mu_central};
                         Step::template stage<J>(b[t].r, b[t].v, h, force, s[t]);
                         position = force.last_position;
+                        position_r5 = force.last_r5;
                     }
                     if constexpr (Stabilise) {
                         if (any_stabilised[t]) {
@@ -295,10 +298,13 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                             Step::template stage<J>(zero, zero, h, force, deviation[t]);
                             position = any_cowell[t] ? select3(stabilised[t], force.last_position, position)
                                                      : force.last_position;
+                            position_r5 = any_cowell[t] ? L::select(stabilised[t], force.last_r5, position_r5)
+                                                        : force.last_r5;
                         }
                     }
                     if constexpr (with_attitude) {
-                        if (at[t].any) AttStep::template stage<J>(position, at[t].a, h, torques, at[t].s);
+                        if (at[t].any)
+                            AttStep::template stage<J>(position, position_r5, at[t].a, h, torques, at[t].s);
                     }
                 }
             });

@@ -186,6 +186,7 @@ struct encke_force {
     const stage_bodies* stages;
     const encke_reference<V, E>* ref;
     vec3<V> last_position{};
+    V last_r5{};
 
     template <std::size_t J>
     vec3<V> operator()(stage_index<J>, const vec3<V>& d) noexcept {
@@ -194,6 +195,8 @@ struct encke_force {
         const vec3<V>& rho = ref->rho[s];
         const vec3<V> r = rho + d;
         last_position = r;
+        const V r2 = norm2(r);
+        last_r5 = r2 * (r2 * L::sqrt(r2));
         const V q = dot(d, fma3(V(2.0), rho, d)) * ref->inv_rho2[s];
         const V one_q = V(1.0) + q;
         const V p = one_q * L::sqrt(one_q);

@@ -30,6 +30,10 @@ struct lane_ops<double> {
     static double load(const double* p) noexcept { return *p; }
     static void store(double* p, double v) noexcept { *p = v; }
     static double fma(double a, double b, double c) noexcept { return std::fma(a, b, c); }
+    // a b - c and c - a b, fused: exactly fma(a, b, -c) and fma(-a, b, c)
+    // (negation is exact), without a separate negation on any ISA.
+    static double fms(double a, double b, double c) noexcept { return std::fma(a, b, -c); }
+    static double fnma(double a, double b, double c) noexcept { return std::fma(-a, b, c); }
     static double sqrt(double a) noexcept { return std::sqrt(a); }
     static double select(bool m, double a, double b) noexcept { return m ? a : b; }
     static bool any(bool m) noexcept { return m; }
@@ -52,6 +56,20 @@ struct lane_ops<xsimd::batch<double, A>> {
         if constexpr (std::is_same_v<A, xsimd::avx512f>) return V(_mm512_fmadd_pd(a, b, c));
 #endif
         return xsimd::fma(a, b, c);
+    }
+    // (xsimd 8.1 negates on AVX-512 as 0 - x, an extra instruction that also
+    // loses the sign of zero; these need no negation.)
+    static V fms(const V& a, const V& b, const V& c) noexcept {
+#if defined(__AVX512F__)
+        if constexpr (std::is_same_v<A, xsimd::avx512f>) return V(_mm512_fmsub_pd(a, b, c));
+#endif
+        return xsimd::fms(a, b, c);
+    }
+    static V fnma(const V& a, const V& b, const V& c) noexcept {
+#if defined(__AVX512F__)
+        if constexpr (std::is_same_v<A, xsimd::avx512f>) return V(_mm512_fnmadd_pd(a, b, c));
+#endif
+        return xsimd::fnma(a, b, c);
     }
     static V sqrt(const V& a) noexcept { return xsimd::sqrt(a); }
     static V select(const mask& m, const V& a, const V& b) noexcept { return xsimd::select(m, a, b); }
