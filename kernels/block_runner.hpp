@@ -174,11 +174,12 @@ inline void accept_coupled_step(batch_state<V>& b, attitude_tile<AttStep, V>& at
 
 // Batches per tile: as many as keep the tile's state and stage scratch within
 // ~24 KiB of L1 (between 2 and 16), a multiple of the group size G of
-// for_each_batch. (Stabilised batches also use a second scratch and their
-// reference orbit: they spill to L2, which their Kepler solves hide.)
-template <class Step, class V, std::size_t G>
+// for_each_batch; Extra: the rotational registers of a batch in the attitude
+// kernel. (Stabilised batches also use a second scratch and their reference
+// orbit: they spill to L2, which their Kepler solves hide.)
+template <class Step, class V, std::size_t G, std::size_t Extra = 0>
 constexpr std::size_t tile_batches() {
-    constexpr std::size_t bytes = sizeof(batch_state<V>) + sizeof(typename Step::template scratch<V>);
+    constexpr std::size_t bytes = sizeof(batch_state<V>) + sizeof(typename Step::template scratch<V>) + Extra;
     constexpr std::size_t fit = 24576 / bytes;
     constexpr std::size_t clamped = fit < 2 ? 2 : (fit > 16 ? 16 : fit);
     return clamped < G ? G : clamped / G * G;
@@ -251,7 +252,7 @@ inline void deviation_finish(vec3<V>& dr, vec3<V>& dv, const V& h, const Scratch
 // (no mode decision, none of the Encke code in the stage loop).
 // With AttStep (the attitude kernel) every translational stage j is followed
 // by the rotational stage j at the stage's absolute position (the force
-// functor's last_position, Cowell or Encke), in batches that have an
+// functor's last_position and last_r5, Cowell or Encke), in batches that have an
 // attitude lane.
 template <method_id M, int NB, class V, bool Stabilise, class AttStep>
 [[gnu::flatten]] std::size_t run_tiles(const lane_arrays& la, std::size_t begin, std::size_t end,
@@ -265,7 +266,8 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
     // per-batch branches: the stages of a Cowell-only run, and the Encke
     // path's reference orbits; the tile is a multiple of G.
     constexpr std::size_t G = 4;
-    constexpr std::size_t T = tile_batches<Step, V, G>();
+    constexpr std::size_t attitude_bytes = with_attitude ? sizeof(attitude_tile<AttStep, V>) : 0;
+    constexpr std::size_t T = tile_batches<Step, V, G, attitude_bytes>();
     constexpr std::size_t G_stages = (!Stabilise && !with_attitude) ? G : 1;
     constexpr std::size_t E = Step::evaluations;
     batch_state<V> b[T];
@@ -281,8 +283,8 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
     // K_j would be +-0 and the result is the reference's end point either way.
     bool pure_kepler[T];
     std::size_t lane[T * W];
-    // (The translational tile size also with attitude: plain batches of a mixed
-    // run keep their latency hiding.)
+    // (With attitude the tile is sized with the rotational registers, so that
+    // it stays in L1 like the translational one.)
     attitude_tile<AttStep, V> at[T];
     const torque_model torques{block.mu_central, block.gravity_gradient};
     if constexpr (!Stabilise)
@@ -326,10 +328,12 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                 constexpr std::size_t J = decltype(j)::value;
                 const auto stage_of = [&](std::size_t t) {
                     vec3<V> position = b[t].r;  // the stage's absolute position, for the torque (set below)
+                    V position_r5 = V(1.0);     // |position|^5
                     if (!Stabilise || any_cowell[t]) {
                         cowell_force<NB, V> force{b[t].a0, st, block.mu_central, b[t].h_a0, minus_mu_h};
                         Step::template stage<J>(b[t].r, b[t].v, h, force, s[t]);
                         position = force.last_position;
+                        position_r5 = force.last_r5;
                     }
                     if constexpr (Stabilise) {
                         if (any_stabilised[t] && !pure_kepler[t]) {
@@ -338,10 +342,13 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                             deviation_stage<Step, J>(h, force, deviation[t]);
                             position = any_cowell[t] ? select3(stabilised[t], force.last_position, position)
                                                      : force.last_position;
+                            position_r5 = any_cowell[t] ? L::select(stabilised[t], force.last_r5, position_r5)
+                                                        : force.last_r5;
                         }
                     }
                     if constexpr (with_attitude) {
-                        if (at[t].any) AttStep::template stage<J>(position, at[t].a, h, torques, at[t].s);
+                        if (at[t].any)
+                            AttStep::template stage<J>(position, position_r5, at[t].a, h, torques, at[t].s);
                     }
                 };
                 for_each_batch<G_stages>(batches, stage_of);

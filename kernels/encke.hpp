@@ -224,6 +224,7 @@ struct encke_force {
     typename lane_ops<V>::mask active;  // the batch's stabilised lanes (the others' reference is not solved)
     const vec3<V>& h_a0;                // h a0 of this step
     vec3<V> last_position{};
+    V last_r5{};
 
     template <std::size_t J>
     vec3<V> scaled(stage_index<J>, const vec3<V>& d, const V& h) noexcept {
@@ -234,7 +235,7 @@ struct encke_force {
     // term is exactly zero there (q = g = 0), only the others remain.
     template <std::size_t J>
     vec3<V> scaled_at_rest(stage_index<J>, const V& h) noexcept {
-        last_position = reference_position<J>();
+        record(reference_position<J>());
         if constexpr (NB == 0)
             return h_a0;
         else
@@ -247,6 +248,15 @@ struct encke_force {
     }
 
   private:
+    // The absolute position and its |r|^5 for the torque (dead code, and so
+    // not computed, in kernels without attitude).
+    void record(const vec3<V>& r) noexcept {
+        using L = lane_ops<V>;
+        last_position = r;
+        const V r2 = norm2(r);
+        last_r5 = r2 * (r2 * L::sqrt(r2));
+    }
+
     template <std::size_t J>
     const vec3<V>& reference_position() const noexcept {
         if constexpr (C[J] == 0.0)
@@ -265,7 +275,7 @@ struct encke_force {
             // At the step start every method evaluates at d = 0, where the
             // central term is exactly zero (q = g = 0 below): only the others.
             const vec3<V> r = start + d;
-            last_position = r;
+            record(r);
             if constexpr (NB == 0)
                 return h_a0_or_a0;
             else
@@ -273,7 +283,7 @@ struct encke_force {
         }
         const vec3<V>& rho = reference_position<J>();
         const vec3<V> r = rho + d;
-        last_position = r;
+        record(r);
         // |r|^2 = rho^2 (1 + q).
         const V q = dot(d, fma3(V(2.0), rho, d)) * ref->inv_rho2[s];
         const auto small = L::abs(q) <= V(battin_series_limit);

@@ -3,8 +3,9 @@
 // cowell_force: the full acceleration at the absolute position r (SPEC
 // section 1). Encke's deviation model is in encke_force.hpp.
 // Every functor records the absolute position of its last evaluation in
-// last_position: couplings that need it (the gravity-gradient torque) read it
-// after the stage whatever the mode.
+// last_position, and |r|^5 there in last_r5: couplings that need them (the
+// gravity-gradient torque, 3 mu/|r|^5) read them after the stage whatever the
+// mode.
 #pragma once
 
 #include "gravity.hpp"
@@ -19,10 +20,16 @@ struct cowell_force {
     const vec3<V>& h_a0;          // h a0, formed once per step by the caller
     V minus_mu_h;                 // -mu h of this step
     vec3<V> last_position{};
+    V last_r5{};
 
     template <std::size_t J>
     vec3<V> operator()(stage_index<J>, const vec3<V>& r) noexcept {
+        using L = lane_ops<V>;
         last_position = r;
+        // (The same r2 and r2 sqrt(r2) as in acceleration(): the compiler
+        // computes them once; the torque pays one multiplication.)
+        const V r2 = norm2(r);
+        last_r5 = r2 * (r2 * L::sqrt(r2));
         return acceleration<NB>(r, a0, stages[J], mu);
     }
 
@@ -35,7 +42,9 @@ struct cowell_force {
         using L = lane_ops<V>;
         last_position = r;
         const V r2 = norm2(r);
-        const V k = minus_mu_h / (r2 * L::sqrt(r2));
+        const V r3 = r2 * L::sqrt(r2);
+        last_r5 = r2 * r3;
+        const V k = minus_mu_h / r3;
         if constexpr (NB == 0)
             return fma3(k, r, h_a0);
         else
