@@ -1,8 +1,10 @@
 // Runs a block of steps over a range of lanes: each SIMD batch is loaded once,
-// advanced through every step of the block in registers, checked after every
-// step, and stored once. A lane that fails (non-finite, or inside the central
-// body) is frozen at its last good state and gets a status; its neighbours in
-// the batch go on untouched. Pad lanes are masked like frozen lanes.
+// advanced through every step of the block in registers, checked (after every
+// step, or - without attitude - once per block with an exact replay of a tile
+// with a failed lane, see run_tiles), and stored once. A lane that fails
+// (non-finite, or inside the central body) is frozen at its last good state
+// and gets a status; its neighbours in the batch go on untouched. Pad lanes
+// are masked like frozen lanes.
 #pragma once
 
 #include <algorithm>
@@ -79,17 +81,28 @@ struct batch_state {
     V stabilised;  // steps of this block taken stabilised
 };
 
-// The per-lane check of a state: finite (x - x is 0 for every finite x and
-// NaN for NaN and +-inf) and outside the central body.
+// The per-lane check of a state: finite and outside the central body.
 template <class V>
 struct lane_health {
     typename lane_ops<V>::mask finite, outside;
 };
 
+// 0 x is +-0 for every finite x and NaN for NaN and +-inf, so this sum of
+// such products is zero exactly when all six components are finite. (A plain
+// sum of the components would also overflow for huge finite ones - and stop
+// overflowing a few steps later, which the block-end check below relies on
+// not happening: a non-finite component stays non-finite, see run_tiles.)
+template <class V>
+inline V finiteness_probe(const vec3<V>& r, const vec3<V>& v) noexcept {
+    using L = lane_ops<V>;
+    const V zero(0.0);
+    const V velocity = L::fma(zero, v.x, L::fma(zero, v.y, zero * v.z));
+    return L::fma(zero, r.x, L::fma(zero, r.y, L::fma(zero, r.z, velocity)));
+}
+
 template <class V>
 inline lane_health<V> check_state(const vec3<V>& r, const vec3<V>& v, const step_block& block) noexcept {
-    const V sum = (r.x + r.y) + (r.z + v.x) + (v.y + v.z);
-    return {(sum - sum) == V(0.0), norm2(r) >= V(block.impact_radius_sq)};
+    return {finiteness_probe(r, v) == V(0.0), norm2(r) >= V(block.impact_radius_sq)};
 }
 
 // Lanes that are alive but unhealthy get their status code and stop; their
@@ -254,11 +267,38 @@ inline void deviation_finish(vec3<V>& dr, vec3<V>& dv, const V& h, const Scratch
 // by the rotational stage j at the stage's absolute position (the force
 // functor's last_position and last_r5, Cowell or Encke), in batches that have an
 // attitude lane.
+// CheckEveryStep = false (runs without attitude): the health check of every
+// step is replaced by one at the end of the block. A lane that fails inside a
+// block is non-finite at its end (a non-finite component stays so through
+// every later step: an infinite position gives 0 * inf in its acceleration,
+// a non-finite start state a non-finite Kepler solve) or came closer than the
+// impact radius at some step end (the minimum of |r1|^2 is kept, four
+// operations per step instead of the check and the selects). A tile with
+// such a lane is not stored; it is run through the block again from the
+// unchanged arrays with the per-step check, which does the same arithmetic,
+// so every lane ends exactly as with checks every step (frozen at its last
+// good state, with the step's status). Frozen and pad lanes compute on
+// unchecked and are restored from the arrays.
+// Fused (Cowell-only, the same condition): stages 0 and 1 of step n+1 are
+// computed in the pass that finishes step n, batch by batch, so the finishing
+// arithmetic overlaps the next step's square roots and divisions instead of
+// running in a pass of its own, and two passes' loads and stores of the
+// batch state go (same operations in the same order per batch: same bits).
+// Measured on RK4 two-body (same-run A/B of a standalone probe): stage 0
+// alone -4%, stage 1 as well a further -7%, all stages (batch-major) +8%
+// instead: one batch's chain of square roots and divisions is then too long
+// for the batches around it to hide.
 template <method_id M, int NB, class V, bool Stabilise, class AttStep>
+std::size_t replay_checked(const lane_arrays& la, std::size_t begin, std::size_t end,
+                           const step_block& block) noexcept;
+
+template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool CheckEveryStep = true>
 [[gnu::flatten]] std::size_t run_tiles(const lane_arrays& la, std::size_t begin, std::size_t end,
                                        const step_block& block) noexcept {
     using L = lane_ops<V>;
     constexpr bool with_attitude = !std::is_same_v<AttStep, no_attitude>;
+    constexpr bool deferred_checks = !CheckEveryStep && !with_attitude;
+    constexpr bool fused = deferred_checks && !Stabilise;
     using Step = step_for<M>;
     using mask = typename L::mask;
     constexpr std::size_t W = L::width;
@@ -286,6 +326,7 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
     // (With attitude the tile is sized with the rotational registers, so that
     // it stays in L1 like the translational one.)
     attitude_tile<AttStep, V> at[T];
+    V closest_r2[T];  // deferred_checks: the smallest |r1|^2 of the block so far
     const torque_model torques{block.mu_central, block.gravity_gradient};
     if constexpr (!Stabilise)
         for (std::size_t t = 0; t < T; ++t) any_cowell[t] = true;
@@ -304,12 +345,13 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
             }
             pure_kepler[t] = NB == 0 && !with_attitude &&
                              !L::any(b[t].a0.x != V(0.0) || b[t].a0.y != V(0.0) || b[t].a0.z != V(0.0));
+            if constexpr (deferred_checks) closest_r2[t] = V(block.impact_radius_sq);
         }
         for (std::size_t n = 0; any && n < block.n_steps; ++n) {
             const V h(block.h[n]);
             const V minus_mu_h(-block.mu_central * block.h[n]);
             const stage_bodies* st = block.stages + n * E;
-            if (n == 0 || block.h[n] != block.h[n - 1])
+            if (n == 0 || (!fused && block.h[n] != block.h[n - 1]))
                 for (std::size_t t = 0; t < batches; ++t) b[t].h_a0 = h * b[t].a0;
             if constexpr (Stabilise) {
                 // The reference orbit's start is also what the decision needs.
@@ -351,8 +393,13 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                             AttStep::template stage<J>(position, position_r5, at[t].a, h, torques, at[t].s);
                     }
                 };
-                for_each_batch<G_stages>(batches, stage_of);
+                if (!fused || J > 1 || n == 0) for_each_batch<G_stages>(batches, stage_of);
             });
+            const bool next_step = fused && n + 1 < block.n_steps;
+            const V h_next(next_step ? block.h[n + 1] : 0.0);
+            const V minus_mu_h_next(next_step ? -block.mu_central * block.h[n + 1] : 0.0);
+            const bool h_changes = next_step && block.h[n + 1] != block.h[n];
+            const stage_bodies* st_next = block.stages + (n + 1) * E;
             for (std::size_t t = 0; t < batches; ++t) {
                 vec3<V> r1 = b[t].r;
                 vec3<V> v1 = b[t].v;
@@ -364,25 +411,66 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
                     r1 = select3(stabilised[t], reference[t].r_end + dr, r1);
                     v1 = select3(stabilised[t], reference[t].v_end + dv, v1);
                 }
-                bool accepted = false;
-                if constexpr (with_attitude) {
-                    if (at[t].any) {
-                        quat<V> q1;
-                        vec3<V> w1;
-                        AttStep::finish(at[t].a, h, at[t].s, q1, w1);
-                        accept_coupled_step(b[t], at[t], r1, v1, q1, w1, block);
-                        accepted = true;
+                if constexpr (deferred_checks) {
+                    closest_r2[t] = L::min(closest_r2[t], norm2(r1));
+                    b[t].r = r1;
+                    b[t].v = v1;
+                    if constexpr (fused) {
+                        if (next_step) {
+                            if (h_changes) b[t].h_a0 = h_next * b[t].a0;
+                            cowell_force<NB, V> force{b[t].a0, st_next, block.mu_central, b[t].h_a0,
+                                                      minus_mu_h_next};
+                            Step::template stage<0>(b[t].r, b[t].v, h_next, force, s[t]);
+                            if constexpr (E > 1)
+                                Step::template stage<1>(b[t].r, b[t].v, h_next, force, s[t]);
+                        }
                     }
+                } else {
+                    bool accepted = false;
+                    if constexpr (with_attitude) {
+                        if (at[t].any) {
+                            quat<V> q1;
+                            vec3<V> w1;
+                            AttStep::finish(at[t].a, h, at[t].s, q1, w1);
+                            accept_coupled_step(b[t], at[t], r1, v1, q1, w1, block);
+                            accepted = true;
+                        }
+                    }
+                    if (!accepted) accept_step(b[t], r1, v1, block);
                 }
-                if (!accepted) accept_step(b[t], r1, v1, block);
                 if constexpr (Stabilise)
                     b[t].stabilised =
                         L::select(stabilised[t] && b[t].alive, b[t].stabilised + V(1.0), b[t].stabilised);
             }
         }
+        if constexpr (deferred_checks) {
+            bool replay = false;
+            for (std::size_t t = 0; t < batches; ++t) {
+                const lane_health<V> end = check_state(b[t].r, b[t].v, block);
+                const mask healthy = end.finite && closest_r2[t] >= V(block.impact_radius_sq);
+                replay = replay || L::any(b[t].alive && !healthy);
+            }
+            if (replay) {
+                // The whole tile again, checked every step: the same lane
+                // order (order_tile_lanes reads only the unchanged arrays)
+                // and the same arithmetic. Rare: a lane fails once.
+                failed += replay_checked<M, NB, V, Stabilise, AttStep>(la, i, i + batches * W, block);
+                continue;
+            }
+        }
         for (std::size_t t = 0; t < batches; ++t) {
             if constexpr (with_attitude) {
                 if (at[t].any) store_attitude(la.attitude, lane + t * W, at[t].a);
+            }
+            if constexpr (deferred_checks) {
+                // Frozen and pad lanes computed on unchecked: their stored state is the loaded one.
+                if (!L::all(b[t].alive)) {
+                    const std::size_t* l = lane + t * W;
+                    const vec3<V> r0{gather<V>(la.x, l), gather<V>(la.y, l), gather<V>(la.z, l)};
+                    const vec3<V> v0{gather<V>(la.vx, l), gather<V>(la.vy, l), gather<V>(la.vz, l)};
+                    b[t].r = select3(b[t].alive, b[t].r, r0);
+                    b[t].v = select3(b[t].alive, b[t].v, v0);
+                }
             }
             failed += store_batch(la, lane + t * W, b[t]);
         }
@@ -390,11 +478,20 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep>
     return failed;
 }
 
+// The checked run of a tile with a failed lane, out of line: flatten would
+// otherwise inline a second copy of the whole kernel into the first, which
+// slows the common path (measured: stabilised RK4 ~20% slower).
+template <method_id M, int NB, class V, bool Stabilise, class AttStep>
+[[gnu::noinline]] std::size_t replay_checked(const lane_arrays& la, std::size_t begin, std::size_t end,
+                                             const step_block& block) noexcept {
+    return run_tiles<M, NB, V, Stabilise, AttStep, true>(la, begin, end, block);
+}
+
 template <method_id M, int NB, class V, class AttStep = no_attitude>
 std::size_t run_block(const lane_arrays& la, std::size_t begin, std::size_t end, const step_block& block) noexcept {
     return block.stabilise == stabilise_mode_code::off
-               ? run_tiles<M, NB, V, false, AttStep>(la, begin, end, block)
-               : run_tiles<M, NB, V, true, AttStep>(la, begin, end, block);
+               ? run_tiles<M, NB, V, false, AttStep, false>(la, begin, end, block)
+               : run_tiles<M, NB, V, true, AttStep, false>(la, begin, end, block);
 }
 
 // The table of one ISA: every method x every third-body count, without and

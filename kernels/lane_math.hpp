@@ -40,6 +40,7 @@ struct lane_ops<double> {
     static bool all(bool m) noexcept { return m; }
     static double abs(double a) noexcept { return std::fabs(a); }
     static double max(double a, double b) noexcept { return a > b ? a : b; }
+    static double min(double a, double b) noexcept { return a < b ? a : b; }
     static double nearbyint(double a) noexcept { return std::nearbyint(a); }
 };
 
@@ -76,8 +77,10 @@ struct lane_ops<xsimd::batch<double, A>> {
     static bool any(const mask& m) noexcept { return xsimd::any(m); }
     static bool all(const mask& m) noexcept { return xsimd::all(m); }
     static V abs(const V& a) noexcept { return xsimd::abs(a); }
-    // a > b ? a : b per lane, written out so NaN handling is the same on every ISA.
+    // a > b ? a : b (and a < b ? a : b) per lane, written out so NaN handling is
+    // the same on every ISA.
     static V max(const V& a, const V& b) noexcept { return xsimd::select(a > b, a, b); }
+    static V min(const V& a, const V& b) noexcept { return xsimd::select(a < b, a, b); }
     // Round to nearest, ties to even (the default rounding mode, as std::nearbyint).
     static V nearbyint(const V& a) noexcept { return xsimd::nearbyint(a); }
 };

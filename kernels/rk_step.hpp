@@ -74,8 +74,9 @@ struct nystrom_coefficients {
 // and d' = 0 at the step start, kernels/encke.hpp): the stage sums lose their
 // r and v terms, and a stage whose position is then exactly zero - stages 0
 // and 1 of every tableau, where (A^2)_jk = 0 - asks the force functor for its
-// value at rest instead of evaluating it at d = 0. Same bits as the general
-// stage with r = v = 0 (up to the sign of zeros).
+// value at rest instead of evaluating it at d = 0. The same step as the
+// general stage with r = v = 0 (the stage sums are grouped differently, so
+// not always the same last bits).
 struct from_rest {};
 
 template <const auto& T>
@@ -93,11 +94,24 @@ struct rk_step {
                       scratch<V>& s) noexcept {
         if constexpr (J == 0) {
             s.kv[0] = scaled_force(force, stage_index<J>{}, r, h);
+        } else if constexpr (N.row_sum[J] != 0.0) {
+            // R_j = r + (c_j h) (v + sum_k ((A^2)_jk / c_j) K_k): the velocity-
+            // like sum is formed first and added to r last by one fused
+            // multiply-add, so its small terms are not rounded against |r|.
+            // Factoring c_j h out of the increment saves the products c_j v
+            // and h (...) of the textbook form (12 of RK4's 27 stage-sum
+            // operations); where c_j and (A^2)_jk / c_j are powers of two and a
+            // row has one K term (RK3, RK4) it is even the textbook form's
+            // arithmetic, bit for bit.
+            vec3<V> sum = v;
+            static_for<J>([&](auto k_index) {
+                constexpr std::size_t k = decltype(k_index)::value;
+                if constexpr (N.a2[J][k] != 0.0) sum = fma3(V(N.a2[J][k] / N.row_sum[J]), s.kv[k], sum);
+            });
+            s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(V(N.row_sum[J]) * h, sum, r), h);
         } else {
-            // The increment is formed first and added to r last, so the small
-            // terms are not rounded against |r|.
-            vec3<V> increment = times<N.row_sum[J]>(v);
-            if constexpr (J > 1) increment = increment + weighted_sum<J - 1>(N.a2[J], s.kv);
+            // (c_j = 0 after the first stage: no tableau of the registry.)
+            vec3<V> increment = weighted_sum<J - 1>(N.a2[J], s.kv);
             s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(h, increment, r), h);
         }
     }

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <vector>
 
 #include "population.hpp"
 #include "swarmprop/constants.hpp"
@@ -94,6 +95,107 @@ TEST_CASE("a failing lane is frozen with a status and never poisons its neighbou
     for (std::size_t i = 0; i < init.size(); ++i) {
         if (i == 3 || i == 5) continue;
         REQUIRE(same_lane(clean, i, dirty, i));
+    }
+}
+
+namespace {
+
+// A population with lanes that fail inside a block in different ways:
+// healthy lanes plus those of `failing` (lane index -> what it does).
+enum class failure { falls_in, crosses_chord, overflows, sum_overflows };
+
+swarm_state population_with(const std::vector<failure>& failing) {
+    swarm_state s = test::mixed_population(21);
+    for (const failure f : failing) {
+        switch (f) {
+            case failure::falls_in:  // lane 5: into the Earth about ten steps in
+                s.set_lane(5, Eigen::Vector3d(constants::earth_mean_radius + 100e3, 0.0, 0.0),
+                           Eigen::Vector3d(-200.0, 0.0, 0.0));
+                break;
+            case failure::crosses_chord:
+                // Lane 9: through a 20 km deep chord of the Earth at 20 km/s, inside
+                // after the first step, outside again from the sixth: only the
+                // smallest |r| of the block shows it.
+                s.set_lane(9, Eigen::Vector3d(-600e3, constants::earth_mean_radius - 20e3, 0.0),
+                           Eigen::Vector3d(20e3, 0.0, 0.0));
+                break;
+            case failure::overflows:  // lane 14: |r| ~ a0 t^2 / 2 passes 1.8e308 after ~30 steps
+                s.set_extra_acceleration(14, Eigen::Vector3d(4e303, 0.0, 0.0));
+                break;
+            case failure::sum_overflows:
+                // Lane 17: x + y of its position exceeds 1.8e308 from step ~9 to
+                // ~46 while both are finite (x rises to ~1.5e308 and falls back; the
+                // finiteness check must not read that as non-finite), then x
+                // itself overflows at step ~69, in the second block.
+                s.set_lane(17, Eigen::Vector3d(0.0, 1e308, 0.0), Eigen::Vector3d(1.1e306, 0.0, 0.0));
+                s.set_extra_acceleration(17, Eigen::Vector3d(-4e303, 0.0, 0.0));
+                break;
+        }
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("lanes failing inside a block end as if checked after every step", "[status]") {
+    // Without attitude the kernels check a block's lanes once, at its end, and
+    // run a tile with a failed lane through the block again with the per-step
+    // check (kernels/block_runner.hpp). A call of one step is a block of one
+    // step, so stepping by hand is the per-step reference. Each way of failing
+    // is tried alone (so that it alone must trigger the replay) and all together.
+    const std::vector<std::vector<failure>> cases = {{failure::falls_in},
+                                                     {failure::crosses_chord},
+                                                     {failure::overflows},
+                                                     {failure::sum_overflows},
+                                                     {failure::falls_in, failure::crosses_chord, failure::overflows,
+                                                      failure::sum_overflows}};
+    for (const stabilise_mode mode : {stabilise_mode::off, stabilise_mode::automatic, stabilise_mode::always})
+    for (const bool third_bodies : {false, true})
+    for (const method_id m : {method_id::rk4, method_id::rk8, method_id::q, method_id::sy4})
+    for (const auto& failing : cases) {
+        INFO("method " << method(m).name << ", third bodies " << third_bodies << ", stabilise "
+                       << stabilise_mode_name(mode) << ", failing lanes " << failing.size()
+                       << ", first kind " << int(failing[0]));
+        swarm_state init = population_with(failing);
+        propagator_options opt = options(m, 1, 1024);
+        opt.stabilise = mode;
+        opt.forces.moon = opt.forces.sun = third_bodies;
+        const propagator prop(opt);
+
+        swarm_state blocks = init, stepped = init;
+        const auto summary = prop.propagate(blocks, 0.0, 1200.0, 10.0);  // 120 steps, two blocks
+        std::size_t failed = 0;
+        for (int k = 0; k < 120; ++k) failed += prop.step(stepped, 10.0 * k, 10.0).lanes_failed;
+
+        CHECK(summary.lanes_failed == failing.size());
+        CHECK(failed == failing.size());
+        for (std::size_t i = 0; i < init.size(); ++i) {
+            REQUIRE(same_lane(blocks, i, stepped, i));
+            REQUIRE(blocks.data(component::stabilised_steps)[i] == stepped.data(component::stabilised_steps)[i]);
+        }
+        for (const failure f : failing) {
+            switch (f) {
+                case failure::falls_in: CHECK(blocks.status(5) == lane_status::impact); break;
+                case failure::crosses_chord:
+                    CHECK(blocks.status(9) == lane_status::impact);
+                    CHECK(blocks.position(9) == init.position(9));  // frozen before its first step
+                    break;
+                case failure::overflows:
+                    CHECK(blocks.status(14) == lane_status::nonfinite);
+                    CHECK(blocks.position(14).allFinite());
+                    // (Stabilised, its deviation overflows Battin's q in the first
+                    // step; RK8's stage sums, with coefficients far above 1, overflow
+                    // in the first step too.)
+                    if (mode == stabilise_mode::off && m != method_id::rk8)
+                        CHECK(blocks.position(14) != init.position(14));
+                    break;
+                case failure::sum_overflows:
+                    CHECK(blocks.status(17) == lane_status::nonfinite);
+                    if (mode != stabilise_mode::always && m != method_id::rk8)
+                        CHECK(blocks.position(17) != init.position(17));
+                    break;
+            }
+        }
     }
 }
 
