@@ -217,9 +217,11 @@ inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size
         const std::size_t i = first + l;
         const vec3<double> r{la.x[i], la.y[i], la.z[i]}, v{la.vx[i], la.vy[i], la.vz[i]};
         const vec3<double> a0{la.ax0[i], la.ay0[i], la.az0[i]};
+        vec3<double> other;
+        bool other_known;
         expected[l] = stabilised_lanes<NB, double>(make_kepler_start(r, v, block.mu_central), a0,
                                                    la.status[i] == lane_status::ok, block.h[0], block.stages[0],
-                                                   block);
+                                                   block, other, other_known);
         if (expected[l]) lane[front++] = i;
     }
     for (std::size_t l = 0; l < count; ++l)
@@ -320,6 +322,9 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
     encke_reference<V, E> reference[T];
     kepler_start<V> start[T];
     mask stabilised[T];
+    // The mode decision's other accelerations at the step start (encke_force::start_other).
+    vec3<V> start_other[T];
+    bool start_other_known[T];
     bool any_cowell[T], any_stabilised[T];
     // Batches whose stabilised lanes feel nothing but the central body (two-body
     // kernel, a0 = 0, no attitude to couple): their deviation stays exactly
@@ -363,7 +368,8 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
                     start[t] = make_kepler_start(b[t].r, b[t].v, block.mu_central);
                 });
                 for (std::size_t t = 0; t < batches; ++t) {
-                    stabilised[t] = stabilised_lanes<NB>(start[t], b[t].a0, b[t].alive, h, st[0], block);
+                    stabilised[t] = stabilised_lanes<NB>(start[t], b[t].a0, b[t].alive, h, st[0], block,
+                                                         start_other[t], start_other_known[t]);
                     any_stabilised[t] = L::any(stabilised[t]);
                     any_cowell[t] = L::any(b[t].alive && !stabilised[t]);
                 }
@@ -383,8 +389,9 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
                     }
                     if constexpr (Stabilise) {
                         if (any_stabilised[t] && !pure_kepler[t]) {
-                            encke_force<NB, V, E, stage_fractions<M>> force{b[t].r, b[t].a0, st, &reference[t], stabilised[t],
-                                                                            b[t].h_a0};
+                            encke_force<NB, V, E, stage_fractions<M>> force{
+                                b[t].r,    b[t].a0, st, &reference[t], stabilised[t], b[t].h_a0,
+                                start_other_known[t] ? &start_other[t] : nullptr};
                             deviation_stage<Step, J>(h, force, deviation[t]);
                             position = any_cowell[t] ? select3(stabilised[t], force.last_position, position)
                                                      : force.last_position;

@@ -57,11 +57,18 @@ struct encke_reference {
 // First guess of chi(dt). Short arcs (dt below a tenth of the local
 // Keplerian time sqrt(r0^3/mu)): the Taylor series of chi to third order, from
 // chi' = sqrt(mu)/r, r r' = r.v and r'' = (v^2 - mu/r - r'^2)/r, relative error
-// ~ (n dt)^4, so one Laguerre update reaches full precision. Otherwise: exact
-// for circular orbits (chi = sqrt(mu) alpha dt, alpha = 1/a, revolutions
-// dropped), or the straight-line sqrt(mu) dt / r0 for non-elliptic lanes.
+// ~ (n dt)^4, so one cubically convergent update (Halley's, kepler_lanes.hpp)
+// reaches full precision. Otherwise: exact for circular orbits (chi =
+// sqrt(mu) alpha dt, alpha = 1/a, revolutions dropped), or the straight-line
+// sqrt(mu) dt / r0 for non-elliptic lanes.
 template <class V>
-inline V chi_guess(const kepler_start<V>& k, const V& dt, double mu) noexcept {
+struct chi_start {
+    V chi;
+    typename lane_ops<V>::mask close;  // the short-arc series
+};
+
+template <class V>
+inline chi_start<V> chi_guess(const kepler_start<V>& k, const V& dt, double mu) noexcept {
     using L = lane_ops<V>;
     const V inv_r0 = k.inv_r0;
     const V reduced = without_revolutions(k, dt);
@@ -74,7 +81,7 @@ inline V chi_guess(const kepler_start<V>& k, const V& dt, double mu) noexcept {
     const V taylor = dt * L::fma(dt, L::fma(dt, V(1.0 / 6.0) * chi3, V(0.5) * chi2), rate);
     // |dt| sqrt(mu / r0^3) < 0.1, squared.
     const auto short_arc = (dt * dt) * (rate * rate * inv_r0) < V(0.01);
-    return L::select(short_arc, taylor, far);
+    return {L::select(short_arc, taylor, far), short_arc};
 }
 
 // Interior stage times of short arcs (the step turns the lane by less than
@@ -113,7 +120,10 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
     bool running[T];
     for (std::size_t t = 0; t < batches; ++t) {
         running[t] = any[t];
-        if (any[t]) search[t] = kepler_begin(k[t], h, chi_guess(k[t], h, mu), active[t]);
+        if (any[t]) {
+            const chi_start<V> guess = chi_guess(k[t], h, mu);
+            search[t] = kepler_begin(k[t], h, guess.chi, active[t], guess.close);
+        }
     }
     for (int it = 0; it < kepler_max_iterations; ++it) {
         bool more = false;
@@ -167,7 +177,7 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
                         const auto whole_arc = !beyond_half_revolution(k[t], h);
                         const V hermite_chi = L::fma(V(g10), slope0, L::fma(V(g01), end.chi, V(g11) * slope1));
                         const V dt = V(c) * h;
-                        const V guess = L::select(whole_arc, hermite_chi, chi_guess(k[t], dt, mu));
+                        const V guess = L::select(whole_arc, hermite_chi, chi_guess(k[t], dt, mu).chi);
                         rho = select3(long_arc, kepler_solve<false>(k[t], dt, guess, long_arc).r, rho);
                     }
                     inv_rho = V(1.0) / L::sqrt(norm2(rho));
@@ -223,6 +233,10 @@ struct encke_force {
     const encke_reference<V, E>* ref;
     typename lane_ops<V>::mask active;  // the batch's stabilised lanes (the others' reference is not solved)
     const vec3<V>& h_a0;                // h a0 of this step
+    // The other accelerations at the step start, where the mode decision
+    // already evaluated them (stabilised_lanes), else null: the same function
+    // of the same state, so taking them changes no bit.
+    const vec3<V>* start_other;
     vec3<V> last_position{};
     V last_r5{};
 
@@ -239,7 +253,7 @@ struct encke_force {
         if constexpr (NB == 0)
             return h_a0;
         else
-            return h * perturbing_acceleration<NB>(last_position, a0, stages[J]);
+            return h * other_at<J>(last_position);
     }
 
     template <std::size_t J>
@@ -255,6 +269,16 @@ struct encke_force {
         last_position = r;
         const V r2 = norm2(r);
         last_r5 = r2 * (r2 * L::sqrt(r2));
+    }
+
+    // a0 and the tidal terms at r (the stage's absolute position); at the
+    // step start (r = start: d is zero there) the decision's value if it has one.
+    template <std::size_t J>
+    vec3<V> other_at(const vec3<V>& r) const noexcept {
+        if constexpr (J == 0 && C[0] == 0.0) {
+            if (start_other) return *start_other;
+        }
+        return perturbing_acceleration<NB>(r, a0, stages[J]);
     }
 
     template <std::size_t J>
@@ -279,7 +303,7 @@ struct encke_force {
             if constexpr (NB == 0)
                 return h_a0_or_a0;
             else
-                return h * perturbing_acceleration<NB>(r, a0, stages[J]);
+                return h * other_at<J>(r);
         }
         const vec3<V>& rho = reference_position<J>();
         const vec3<V> r = rho + d;
@@ -310,11 +334,16 @@ struct encke_force {
 // better a model than none.
 inline constexpr double central_dominance = 0.1;
 
+// other_known: whether `other` was set to the other accelerations at the
+// step start (not needed, so not formed, when no lane passes the threshold or
+// the mode is not automatic).
 template <int NB, class V>
 inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, const vec3<V>& a0,
                                                     const typename lane_ops<V>::mask& alive, const V& h,
-                                                    const stage_bodies& first_stage, const step_block& block) noexcept {
+                                                    const stage_bodies& first_stage, const step_block& block,
+                                                    vec3<V>& other, bool& other_known) noexcept {
     using L = lane_ops<V>;
+    other_known = false;
     if (block.stabilise == stabilise_mode_code::off) return alive && (h != h);  // none
     if (block.stabilise == stabilise_mode_code::always) return alive;
     const double mu = block.mu_central;
@@ -327,7 +356,8 @@ inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, con
     const double limit = block.stabilise_threshold * 2.0 * 3.14159265358979323846;
     auto m = alive && ((h * h) * n_sq > V(limit * limit));
     if (L::any(m)) {
-        const vec3<V> other = perturbing_acceleration<NB>(k.r0(), a0, first_stage);
+        other = perturbing_acceleration<NB>(k.r0(), a0, first_stage);
+        other_known = true;
         // |other| <= 0.1 mu / r^2, squared: |other|^2 <= 0.01 mu^2 / r^4.
         const V inv_r2 = inv_r * inv_r;
         m = m && (norm2(other) <= V(central_dominance * central_dominance * mu * mu) * (inv_r2 * inv_r2));

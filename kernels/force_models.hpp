@@ -1,7 +1,7 @@
 // The accelerations a step type integrates, as functors called
 // force(stage_index<j>{}, r) at every stage j of a step (see rk_step.hpp).
 // cowell_force: the full acceleration at the absolute position r (SPEC
-// section 1). Encke's deviation model is in encke_force.hpp.
+// section 1). Encke's deviation model is in encke.hpp.
 // Every functor records the absolute position of its last evaluation in
 // last_position, and |r|^5 there in last_r5: couplings that need them (the
 // gravity-gradient torque, 3 mu/|r|^5) read them after the stage whatever the

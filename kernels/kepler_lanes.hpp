@@ -10,8 +10,12 @@
 //   fdot = -sqrt(mu) chi c1 / (r r0),  gdot = 1 - chi^2 c2 / r.
 // The root is found with Laguerre's method (Conway 1986, Celest. Mech. 39,
 // 199), kept inside a bracket that every evaluation of the monotone F narrows
-// (bisection when a step leaves it), so it converges from any start. Each lane
-// stops iterating on its own criterion: its result never depends on the
+// (bisection when a step leaves it), so it converges from any start. A lane
+// that starts from a close guess (the short-arc series of encke.hpp, relative
+// error ~(n dt)^4) takes Halley's update first instead: also cubically
+// convergent, without Laguerre's square root, whose use is the global
+// convergence from poor guesses that such a lane does not need. Each lane
+// chooses and stops on its own criteria: its result never depends on the
 // other lanes of the batch. noexcept, no library transcendental functions.
 #pragma once
 
@@ -124,14 +128,17 @@ struct kepler_search {
     V scaled_dt;     // sqrt(mu) dt
     V chi, lo, hi;   // iterate and bracket
     typename lane_ops<V>::mask running;
-    universal_functions<V> last;  // at the final chi of each stopped lane
+    typename lane_ops<V>::mask halley;  // lanes whose next update is Halley's (the first, from a close guess)
+    universal_functions<V> last;        // at the final chi of each stopped lane
 };
 
 // Starts the search for chi(dt_in) from the guess chi0. Lanes whose mask is
-// false are not iterated (their result is garbage, not used).
+// false are not iterated (their result is garbage, not used); close: the
+// lanes whose chi0 is the short-arc series (their first update is Halley's).
 template <class V>
 inline kepler_search<V> kepler_begin(const kepler_start<V>& k, const V& dt_in, const V& chi0,
-                                     const typename lane_ops<V>::mask& active) noexcept {
+                                     const typename lane_ops<V>::mask& active,
+                                     const typename lane_ops<V>::mask& close) noexcept {
     using L = lane_ops<V>;
     kepler_search<V> s;
     s.dt = without_revolutions(k, dt_in);
@@ -142,12 +149,13 @@ inline kepler_search<V> kepler_begin(const kepler_start<V>& k, const V& dt_in, c
     s.hi = L::select(s.dt >= V(0.0), inf, V(0.0));
     s.chi = L::select(s.dt == V(0.0), V(0.0), chi0);
     s.running = active;
+    s.halley = close;
     s.last = {V(1.0), V(0.0), V(0.0), V(0.0)};
     return s;
 }
 
-// One evaluation and Laguerre update (Conway 1986, n = 5). Returns whether
-// any lane is still running.
+// One evaluation and Laguerre update (Conway 1986, n = 5), or Halley's for
+// the lanes marked so. Returns whether any lane is still running.
 template <class V>
 inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexcept {
     using L = lane_ops<V>;
@@ -156,9 +164,15 @@ inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexce
     const V f = L::fma(k.r0_norm, u.u1, L::fma(k.sigma0, u.u2, u.u3 - s.scaled_dt));
     const V r = L::fma(k.r0_norm, u.u0, L::fma(k.sigma0, u.u1, u.u2));
     const V dr = L::fma(k.sigma0, u.u0, k.one_minus_alpha_r0 * u.u1);
+    // Halley: dchi = 2 F F' / (2 F'^2 - F F''). Laguerre:
     // dchi = 5 F / (F' + sign(F') sqrt(|16 F'^2 - 20 F F''|)), F' = r > 0.
-    const V disc = L::abs(L::fma(V(16.0) * r, r, V(-20.0) * f * dr));
-    const V step = (V(5.0) * f) / (r + L::sqrt(disc));
+    // (Laguerre's is only formed when a running lane takes it.)
+    V step = (V(2.0) * f * r) / L::fma(V(2.0) * r, r, -f * dr);
+    if (!L::all(s.halley || !s.running)) {
+        const V disc = L::abs(L::fma(V(16.0) * r, r, V(-20.0) * f * dr));
+        step = L::select(s.halley, step, (V(5.0) * f) / (r + L::sqrt(disc)));
+    }
+    s.halley = typename L::mask(false);  // later updates: Laguerre's
     V next = s.chi - step;
     const auto done = s.running && (L::abs(step) <= V(kepler_last_update) * L::abs(s.chi));
     // Carry the functions from chi to next = chi + d (Taylor, second order).
@@ -214,11 +228,12 @@ inline kepler_state<V> kepler_finish(const kepler_start<V>& k, const kepler_sear
     return out;
 }
 
-// The whole solve for one lane vector.
+// The whole solve for one lane vector (Laguerre's updates only: for guesses
+// not known to be close).
 template <bool NeedVelocity, class V>
 inline kepler_state<V> kepler_solve(const kepler_start<V>& k, const V& dt, const V& chi0,
                                     const typename lane_ops<V>::mask& active) noexcept {
-    kepler_search<V> s = kepler_begin(k, dt, chi0, active);
+    kepler_search<V> s = kepler_begin(k, dt, chi0, active, typename lane_ops<V>::mask(false));
     for (int it = 0; it < kepler_max_iterations && kepler_iterate(k, s); ++it) {
     }
     return kepler_finish<NeedVelocity>(k, s);

@@ -95,6 +95,37 @@ TEST_CASE("stabilised two-body steps of any length give the Kepler result", "[en
     }
 }
 
+// The Kepler solve's first update is Halley's for a lane that starts from the
+// short-arc guess (|h| sqrt(mu / r0^3) < 0.1) and Laguerre's for the others
+// (kernels/kepler_lanes.hpp). At 120 s the test orbits have both kinds -
+// LEO (0.13) beside GEO (0.009) - so their batch takes both updates.
+TEST_CASE("a batch of Kepler solves from close and from far guesses gives each lane its own bits", "[encke]") {
+    const double mu = constants::mu_earth;
+    const double h = 120.0;
+    const std::vector<named_orbit> orbits = test_orbits();
+    swarm_state batch(orbits.size());
+    int close = 0;
+    for (std::size_t i = 0; i < orbits.size(); ++i) {
+        batch.set_lane(i, orbits[i].state.r, orbits[i].state.v);
+        const double r0 = orbits[i].state.r.norm();
+        if (h * std::sqrt(mu / (r0 * r0 * r0)) < 0.1) ++close;
+    }
+    REQUIRE(close > 0);
+    REQUIRE(close < int(orbits.size()));
+    const propagator engine(two_body_options(method_id::rk4, stabilise_mode::always));
+    engine.propagate(batch, 0.0, day, h);
+    for (std::size_t i = 0; i < orbits.size(); ++i) {
+        swarm_state alone = one_lane(orbits[i].state);
+        engine.propagate(alone, 0.0, day, h);
+        const double err = position_error(batch, i, kepler_propagate(orbits[i].state, mu, day).r);
+        INFO(orbits[i].name << ": " << err << " m from the analytic Kepler state");
+        REQUIRE(batch.status(i) == lane_status::ok);
+        CHECK(alone.position(0) == batch.position(i));
+        CHECK(alone.velocity(0) == batch.velocity(i));
+        CHECK(err < 3e-3);
+    }
+}
+
 TEST_CASE("automatic stabilisation switches per lane: LEO stabilised, GEO Cowell at 60 s", "[encke]") {
     const double mu = constants::mu_earth;
     // Alternating LEO and GEO lanes, so every SIMD batch holds both kinds.
@@ -185,6 +216,40 @@ TEST_CASE("stabilised steps with Moon and Sun stay close to a fine Cowell refere
             INFO(method(c.m).name << " at " << h << " s: " << err << " m");
             CHECK(state.data(component::stabilised_steps)[0] == std::ceil(day / h));
             CHECK(err * 20.0 < kepler_only_error);
+        }
+    }
+}
+
+// In automatic mode the decision's tidal terms at the step start are also the
+// deviation's stage-0 value (encke_force::start_other); in "always" mode no
+// decision evaluates them and stage 0 does. Both are the same function of the
+// same state, so a lane stabilised at every step in both modes ends with the
+// same bits. Methods whose first stage is at the step start, from rest (RK4)
+// and through the general stage (L/s, Q); SY4 has none (nothing reused).
+TEST_CASE("automatic and forced stabilisation give the same bits with Moon and Sun", "[encke]") {
+    const double mu = constants::mu_earth;
+    swarm_state init(3);
+    for (std::size_t i = 0; i < 3; ++i) {
+        const cartesian_state c = to_cartesian({6878e3 + 40e3 * double(i), 0.001 + 0.01 * double(i), 0.9, 0.3 * double(i), 0.5, 0.1}, mu);
+        init.set_lane(i, c.r, c.v);
+    }
+    init.set_extra_acceleration(1, Eigen::Vector3d(1e-6, -2e-6, 3e-7));
+    for (const method_id m : {method_id::rk4, method_id::ls, method_id::q, method_id::sy4}) {
+        propagator_options o;
+        o.method = m;
+        o.threads = 1;
+        set_epoch_iso(o.forces, "2024-03-01T00:00:00");
+        o.stabilise = stabilise_mode::automatic;
+        swarm_state automatic = init;
+        const propagation_summary summary = propagator(o).propagate(automatic, 0.0, 6 * 3600.0, 60.0);
+        o.stabilise = stabilise_mode::always;
+        swarm_state always = init;
+        propagator(o).propagate(always, 0.0, 6 * 3600.0, 60.0);
+        for (std::size_t i = 0; i < 3; ++i) {
+            INFO(method(m).name << ", lane " << i);
+            REQUIRE(automatic.data(component::stabilised_steps)[i] == double(summary.steps));
+            CHECK(automatic.position(i) == always.position(i));
+            CHECK(automatic.velocity(i) == always.velocity(i));
         }
     }
 }
