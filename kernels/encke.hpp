@@ -57,8 +57,9 @@ struct encke_reference {
 // First guess of chi(dt). Short arcs (dt below a tenth of the local
 // Keplerian time sqrt(r0^3/mu)): the Taylor series of chi to third order, from
 // chi' = sqrt(mu)/r, r r' = r.v and r'' = (v^2 - mu/r - r'^2)/r, relative error
-// ~ (n dt)^4, so one cubically convergent update (Halley's, kepler_lanes.hpp)
-// reaches full precision. Otherwise: exact for circular orbits (chi =
+// ~ e (n dt)^3 / 24 (chi is linear in t on a circle), so one cubically
+// convergent update (Halley's, kepler_lanes.hpp) reaches full precision for a
+// near-circular lane and two for an eccentric one. Otherwise: exact for circular orbits (chi =
 // sqrt(mu) alpha dt, alpha = 1/a, revolutions dropped), or the straight-line
 // sqrt(mu) dt / r0 for non-elliptic lanes.
 template <class V>

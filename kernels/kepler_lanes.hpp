@@ -113,8 +113,8 @@ struct kepler_state {
 
 inline constexpr int kepler_max_iterations = 60;
 
-// A lane stops when its Laguerre update is at most this fraction of chi: the
-// method converges cubically, so the updated chi is then exact to rounding,
+// A lane stops when its update (Laguerre's or Halley's) is at most this
+// fraction of chi: both converge cubically, so the updated chi is then exact to rounding,
 // and the universal functions are carried to it by their Taylor series
 // (second order; the next term is ~psi (1e-7)^3 of them).
 inline constexpr double kepler_last_update = 1e-7;

@@ -97,8 +97,9 @@ TEST_CASE("stabilised two-body steps of any length give the Kepler result", "[en
 
 // The Kepler solve's first update is Halley's for a lane that starts from the
 // short-arc guess (|h| sqrt(mu / r0^3) < 0.1) and Laguerre's for the others
-// (kernels/kepler_lanes.hpp). At 120 s the test orbits have both kinds -
-// LEO (0.13) beside GEO (0.009) - so their batch takes both updates.
+// (kernels/kepler_lanes.hpp). At 120 s the test orbits start with both kinds -
+// LEO (0.13) beside GEO (0.009), in one batch with AVX-512 or AVX2 - so their
+// batch takes both updates (with SSE2's pairs, later in the day near perigee).
 TEST_CASE("a batch of Kepler solves from close and from far guesses gives each lane its own bits", "[encke]") {
     const double mu = constants::mu_earth;
     const double h = 120.0;
@@ -224,7 +225,8 @@ TEST_CASE("stabilised steps with Moon and Sun stay close to a fine Cowell refere
 // deviation's stage-0 value (encke_force::start_other); in "always" mode no
 // decision evaluates them and stage 0 does. Both are the same function of the
 // same state, so a lane stabilised at every step in both modes ends with the
-// same bits. Methods whose first stage is at the step start, from rest (RK4)
+// same bits; a wrong reuse (another position, other stage bodies, a0 left out)
+// would not. Methods whose first stage is at the step start, from rest (RK4)
 // and through the general stage (L/s, Q); SY4 has none (nothing reused).
 TEST_CASE("automatic and forced stabilisation give the same bits with Moon and Sun", "[encke]") {
     const double mu = constants::mu_earth;
