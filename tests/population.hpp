@@ -1,6 +1,8 @@
 // Reproducible test populations (internal to the tests).
 #pragma once
 
+#include <catch2/catch.hpp>
+
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -81,6 +83,25 @@ inline blocks_and_steps propagate_by_blocks_and_by_steps(const propagator& prop,
     r.failed_in_blocks = prop.propagate(r.blocks, 0.0, h * steps, h).lanes_failed;
     for (int k = 0; k < steps; ++k) r.failed_stepping += prop.step(r.stepped, h * k, h).lanes_failed;
     return r;
+}
+
+// One case of the block-vs-step tests: `opt` with the given stabilisation
+// and third bodies, 120 steps of 10 s (two blocks) both ways; both must fail
+// `failures` lanes and agree lane by lane (same_lane(a, i, b, j), the test's
+// own comparison) and in stabilised_steps.
+template <class SameLane>
+inline blocks_and_steps blocks_match_steps(propagator_options opt, stabilise_mode mode, bool third_bodies,
+                                           const swarm_state& init, std::size_t failures, SameLane same_lane) {
+    opt.stabilise = mode;
+    opt.forces.moon = opt.forces.sun = third_bodies;
+    blocks_and_steps run = propagate_by_blocks_and_by_steps(propagator(opt), init, 120, 10.0);
+    CHECK(run.failed_in_blocks == failures);
+    CHECK(run.failed_stepping == failures);
+    for (std::size_t i = 0; i < init.size(); ++i) {
+        REQUIRE(same_lane(run.blocks, i, run.stepped, i));
+        REQUIRE(run.blocks.data(component::stabilised_steps)[i] == run.stepped.data(component::stabilised_steps)[i]);
+    }
+    return run;
 }
 
 }  // namespace swarmprop::test

@@ -259,28 +259,17 @@ TEST_CASE("attitude lanes failing inside a block end as if checked after every s
                        << stabilise_mode_name(mode) << ", failing lanes " << failing.size() << ", first kind "
                        << int(failing[0]));
         const swarm_state init = attitude_population_with(failing);
-        propagator_options opt = options(m);
-        opt.stabilise = mode;
-        opt.forces.moon = opt.forces.sun = third_bodies;
-        const propagator prop(opt);
-
-        const auto run = test::propagate_by_blocks_and_by_steps(prop, init, 120, 10.0);  // two blocks
+        const auto run = test::blocks_match_steps(options(m), mode, third_bodies, init, failing.size(), same_lane);
         const swarm_state& blocks = run.blocks;
-        const swarm_state& stepped = run.stepped;
-        CHECK(run.failed_in_blocks == failing.size());
-        CHECK(run.failed_stepping == failing.size());
-        for (std::size_t i = 0; i < init.size(); ++i) {
-            REQUIRE(same_lane(blocks, i, stepped, i));
-            REQUIRE(blocks.data(component::stabilised_steps)[i] == stepped.data(component::stabilised_steps)[i]);
-            // Lanes without attitude computed on with stand-ins: their (unused)
-            // attitude arrays must hold what they held (same_lane skips them).
+        // Lanes without attitude computed on with stand-ins: their (unused)
+        // attitude arrays must hold what they held (same_lane skips them).
+        for (std::size_t i = 0; i < init.size(); ++i)
             if (!init.has_attitude(i))
                 for (int c = 0; c < attitude_component_count; ++c) {
                     const auto comp = static_cast<attitude_component>(c);
                     REQUIRE(same_bits(blocks.data(comp) + i, init.data(comp) + i));
-                    REQUIRE(same_bits(stepped.data(comp) + i, init.data(comp) + i));
+                    REQUIRE(same_bits(run.stepped.data(comp) + i, init.data(comp) + i));
                 }
-        }
         for (const F f : failing) {
             switch (f) {
                 case F::falls_in: CHECK(blocks.status(5) == lane_status::impact); break;

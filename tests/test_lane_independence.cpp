@@ -156,21 +156,10 @@ TEST_CASE("lanes failing inside a block end as if checked after every step", "[s
         INFO("method " << method(m).name << ", third bodies " << third_bodies << ", stabilise "
                        << stabilise_mode_name(mode) << ", failing lanes " << failing.size()
                        << ", first kind " << int(failing[0]));
-        swarm_state init = population_with(failing);
-        propagator_options opt = options(m, 1, 1024);
-        opt.stabilise = mode;
-        opt.forces.moon = opt.forces.sun = third_bodies;
-        const propagator prop(opt);
-
-        const auto run = test::propagate_by_blocks_and_by_steps(prop, init, 120, 10.0);  // two blocks
+        const swarm_state init = population_with(failing);
+        const auto run =
+            test::blocks_match_steps(options(m, 1, 1024), mode, third_bodies, init, failing.size(), same_lane);
         const swarm_state& blocks = run.blocks;
-        const swarm_state& stepped = run.stepped;
-        CHECK(run.failed_in_blocks == failing.size());
-        CHECK(run.failed_stepping == failing.size());
-        for (std::size_t i = 0; i < init.size(); ++i) {
-            REQUIRE(same_lane(blocks, i, stepped, i));
-            REQUIRE(blocks.data(component::stabilised_steps)[i] == stepped.data(component::stabilised_steps)[i]);
-        }
         for (const failure f : failing) {
             switch (f) {
                 case failure::falls_in: CHECK(blocks.status(5) == lane_status::impact); break;
