@@ -8,6 +8,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <utility>
 #include <type_traits>
 
 #include "attitude_polynomial.hpp"
@@ -42,6 +44,22 @@ using step_for = typename decltype(step_type_for<M>())::type;
 // argument of the Encke reference).
 template <method_id M>
 inline constexpr auto stage_fractions = schemes::evaluation_fractions<M>();
+
+// Per stage of method M: whether its step form from rest evaluates Encke's
+// deviation where it is still exactly zero (the step's at_rest<J>(); none for
+// steps without one). Static storage, like stage_fractions.
+template <method_id M>
+constexpr auto deviation_at_rest() {
+    using Step = step_for<M>;
+    std::array<bool, Step::evaluations> at_rest{};
+    if constexpr (requires { Step::template at_rest<0>(); })
+        [&]<std::size_t... J>(std::index_sequence<J...>) {
+            ((at_rest[J] = Step::template at_rest<J>()), ...);
+        }(std::make_index_sequence<Step::evaluations>{});
+    return at_rest;
+}
+template <method_id M>
+inline constexpr auto stage_at_rest = deviation_at_rest<M>();
 
 // The rotational part of the same method (SPEC section 5).
 template <method_id M>
@@ -221,7 +239,7 @@ inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size
         bool other_known;
         expected[l] = stabilised_lanes<NB, double>(make_kepler_start(r, v, block.mu_central), a0,
                                                    la.status[i] == lane_status::ok, block.h[0], block.stages[0],
-                                                   block, other, other_known);
+                                                   block, false, false, other, other_known);
         if (expected[l]) lane[front++] = i;
     }
     for (std::size_t l = 0; l < count; ++l)
@@ -337,6 +355,7 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
     attitude_tile<AttStep, V> at[T];
     V closest_r2[T];  // deferred_checks: the smallest |r1|^2 of the block so far
     const torque_model torques{block.mu_central, block.gravity_gradient};
+    const kepler_mu mu_constants(block.mu_central);
     if constexpr (!Stabilise)
         for (std::size_t t = 0; t < T; ++t) any_cowell[t] = true;
     std::size_t failed = 0;
@@ -365,16 +384,17 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
             if constexpr (Stabilise) {
                 // The reference orbit's start is also what the decision needs.
                 for_each_batch<G>(batches, [&](std::size_t t) {
-                    start[t] = make_kepler_start(b[t].r, b[t].v, block.mu_central);
+                    set_kepler_start(start[t], b[t].r, b[t].v, mu_constants);
                 });
                 for (std::size_t t = 0; t < batches; ++t) {
                     stabilised[t] = stabilised_lanes<NB>(start[t], b[t].a0, b[t].alive, h, st[0], block,
-                                                         start_other[t], start_other_known[t]);
+                                                         pure_kepler[t], stage_fractions<M>[0] == 0.0, start_other[t],
+                                                         start_other_known[t]);
                     any_stabilised[t] = L::any(stabilised[t]);
                     any_cowell[t] = L::any(b[t].alive && !stabilised[t]);
                 }
-                make_encke_references<E, stage_fractions<M>>(start, stabilised, any_stabilised, pure_kepler, batches,
-                                                             h, block.mu_central, reference);
+                make_encke_references<E, stage_fractions<M>, stage_at_rest<M>>(
+                    start, stabilised, any_stabilised, pure_kepler, batches, h, block.mu_central, reference);
             }
             static_for<E>([&](auto j) {
                 constexpr std::size_t J = decltype(j)::value;

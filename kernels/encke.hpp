@@ -61,19 +61,22 @@ struct encke_reference {
 // convergent update (Halley's, kepler_lanes.hpp) reaches full precision for a
 // near-circular lane and two for an eccentric one. Otherwise: exact for circular orbits (chi =
 // sqrt(mu) alpha dt, alpha = 1/a, revolutions dropped), or the straight-line
-// sqrt(mu) dt / r0 for non-elliptic lanes.
+// sqrt(mu) dt / r0 for non-elliptic lanes. A short arc has no revolution to
+// drop (alpha <= 2/r0, so n |dt| <= sqrt(8 mu / r0^3) |dt| < 0.3 < pi): a batch
+// whose lanes of interest (care) all have short arcs forms neither the far
+// guess nor the reduced dt (its other lanes' results are not used).
 template <class V>
 struct chi_start {
+    V dt;   // with whole revolutions dropped (without_revolutions), for the lanes cared for
     V chi;
     typename lane_ops<V>::mask close;  // the short-arc series
 };
 
 template <class V>
-inline chi_start<V> chi_guess(const kepler_start<V>& k, const V& dt, double mu) noexcept {
+inline chi_start<V> chi_guess(const kepler_start<V>& k, const V& dt, double mu,
+                              const typename lane_ops<V>::mask& care) noexcept {
     using L = lane_ops<V>;
     const V inv_r0 = k.inv_r0;
-    const V reduced = without_revolutions(k, dt);
-    const V far = L::select(k.alpha > V(0.0), V(k.sqrt_mu) * k.alpha * reduced, V(k.sqrt_mu) * dt * inv_r0);
     const V rate = V(k.sqrt_mu) * inv_r0;          // chi'(0)
     const V r_dot = k.sigma0 * rate;                // r'(0) = r0.v0 / r0
     const V r_ddot = (k.v0_sq - V(mu) * inv_r0 - r_dot * r_dot) * inv_r0;
@@ -82,7 +85,10 @@ inline chi_start<V> chi_guess(const kepler_start<V>& k, const V& dt, double mu) 
     const V taylor = dt * L::fma(dt, L::fma(dt, V(1.0 / 6.0) * chi3, V(0.5) * chi2), rate);
     // |dt| sqrt(mu / r0^3) < 0.1, squared.
     const auto short_arc = (dt * dt) * (rate * rate * inv_r0) < V(0.01);
-    return {L::select(short_arc, taylor, far), short_arc};
+    if (L::all(short_arc || !care)) return {dt, taylor, short_arc};
+    const V reduced = without_revolutions(k, dt);
+    const V far = L::select(k.alpha > V(0.0), V(k.sqrt_mu) * k.alpha * reduced, V(k.sqrt_mu) * dt * inv_r0);
+    return {reduced, L::select(short_arc, taylor, far), short_arc};
 }
 
 // Interior stage times of short arcs (the step turns the lane by less than
@@ -111,35 +117,51 @@ constexpr quintic_hermite_weights quintic_hermite(double s) {
 // batches are iterated in lockstep (batch-inner), so their latency chains
 // overlap. any[t]: batch t has a stabilised lane; active[t]: which;
 // end_only[t]: only the end point is needed (no deviation to integrate).
-template <std::size_t E, const std::array<double, E>& C, class V, std::size_t T>
+// AtRest[j]: stage j evaluates the deviation where it is still exactly zero
+// (the step's from_rest form: the central term vanishes), so it needs rho_j
+// alone; an interior time whose stages all are so skips mu/rho^3 and 1/rho^2
+// (a root and a division: the midpoint of RK2b, RK3 and SY2, the second
+// stage time of RK5-RK8, the first kick of SY4-SY8).
+template <std::size_t E, const std::array<double, E>& C, const std::array<bool, E>& AtRest, class V,
+          std::size_t T>
 inline void make_encke_references(const kepler_start<V> (&k)[T], const typename lane_ops<V>::mask (&active)[T],
                                   const bool (&any)[T], const bool (&end_only)[T], std::size_t batches,
                                   const V& h, double mu, encke_reference<V, E> (&ref)[T]) noexcept {
     using L = lane_ops<V>;
     constexpr auto first = first_same_time(C);
+    // Whether some stage at the time of index j needs the central term there.
+    constexpr auto central_needed = [] {
+        constexpr auto same = first_same_time(C);
+        std::array<bool, E> needed{};
+        for (std::size_t i = 0; i < E; ++i) needed[same[i]] = needed[same[i]] || !AtRest[i];
+        return needed;
+    }();
     kepler_search<V> search[T];
     bool running[T];
     for (std::size_t t = 0; t < batches; ++t) {
         running[t] = any[t];
         if (any[t]) {
-            const chi_start<V> guess = chi_guess(k[t], h, mu);
-            search[t] = kepler_begin(k[t], h, guess.chi, active[t], guess.close);
+            const chi_start<V> guess = chi_guess(k[t], h, mu, active[t]);
+            kepler_begin(search[t], k[t], guess.dt, guess.chi, active[t], guess.close);
         }
     }
-    for (int it = 0; it < kepler_max_iterations; ++it) {
-        bool more = false;
+    bool more = false;
+    for (std::size_t t = 0; t < batches; ++t) {
+        if (!running[t]) continue;
+        running[t] = kepler_iterate<true>(k[t], search[t]);
+        more = more || running[t];
+    }
+    for (int it = 1; more && it < kepler_max_iterations; ++it) {
+        more = false;
         for (std::size_t t = 0; t < batches; ++t) {
             if (!running[t]) continue;
-            running[t] = kepler_iterate(k[t], search[t]);
+            running[t] = kepler_iterate<false>(k[t], search[t]);
             more = more || running[t];
         }
-        if (!more) break;
     }
     for (std::size_t t = 0; t < batches; ++t) {
         if (!any[t]) continue;
-        const kepler_state<V> end = kepler_finish<true>(k[t], search[t]);
-        ref[t].r_end = end.r;
-        ref[t].v_end = end.v;
+        const kepler_end<V> end = kepler_finish<true>(k[t], search[t], ref[t].r_end, ref[t].v_end);
         if (end_only[t]) continue;
         const V inv_r0_3 = k[t].inv_r0 * k[t].inv_r0 * k[t].inv_r0;
         const V inv_r1_3 = end.inv_r * end.inv_r * end.inv_r;
@@ -156,9 +178,9 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
             if constexpr (first[j] == j && C[j] != 0.0) {
                 constexpr double c = C[j];
                 vec3<V> rho;
-                V inv_rho;
+                V inv_rho(0.0);  // (not formed where no stage at this time needs it)
                 if constexpr (c == 1.0) {
-                    rho = end.r;  // (read from r_end)
+                    rho = ref[t].r_end;
                     inv_rho = end.inv_r;
                 } else {
                     // The end accelerations -mu r/r^3 are along r0 and r1, so the
@@ -166,7 +188,8 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
                     constexpr quintic_hermite_weights w = quintic_hermite(c);
                     const V w_r0 = L::fma(V(w.h2) * minus_mu_h_sq, inv_r0_3, V(w.h0));
                     const V w_r1 = L::fma(V(w.h5) * minus_mu_h_sq, inv_r1_3, V(w.h3));
-                    rho = fma3(w_r0, k[t].r0(), fma3(V(w.h1) * h, k[t].v0(), fma3(w_r1, end.r, (V(w.h4) * h) * end.v)));
+                    rho = fma3(w_r0, k[t].r0(),
+                               fma3(V(w.h1) * h, k[t].v0(), fma3(w_r1, ref[t].r_end, (V(w.h4) * h) * ref[t].v_end)));
                     if (any_long) {
                         // Cubic Hermite guess for chi(c h) (chi' = sqrt(mu)/r) when no
                         // revolution was dropped, else the default guess.
@@ -178,14 +201,16 @@ inline void make_encke_references(const kepler_start<V> (&k)[T], const typename 
                         const auto whole_arc = !beyond_half_revolution(k[t], h);
                         const V hermite_chi = L::fma(V(g10), slope0, L::fma(V(g01), end.chi, V(g11) * slope1));
                         const V dt = V(c) * h;
-                        const V guess = L::select(whole_arc, hermite_chi, chi_guess(k[t], dt, mu).chi);
+                        const V guess = L::select(whole_arc, hermite_chi, chi_guess(k[t], dt, mu, long_arc).chi);
                         rho = select3(long_arc, kepler_solve<false>(k[t], dt, guess, long_arc).r, rho);
                     }
-                    inv_rho = V(1.0) / L::sqrt(norm2(rho));
+                    if constexpr (central_needed[j]) inv_rho = V(1.0) / L::sqrt(norm2(rho));
                 }
                 if constexpr (c != 1.0) ref[t].rho[j] = rho;
-                ref[t].inv_rho2[j] = inv_rho * inv_rho;
-                ref[t].mu_over_rho3[j] = V(mu) * (inv_rho * inv_rho * inv_rho);
+                if constexpr (central_needed[j] || c == 1.0) {
+                    ref[t].inv_rho2[j] = inv_rho * inv_rho;
+                    ref[t].mu_over_rho3[j] = V(mu) * (inv_rho * inv_rho * inv_rho);
+                }
             }
         });
     }
@@ -255,6 +280,19 @@ struct encke_force {
             return h_a0;
         else
             return h * other_at<J>(last_position);
+    }
+
+    // The acceleration itself at d = 0 (see composition_step's from_rest):
+    // what operator() returns there, bit for bit (q = g = 0 leave `other`;
+    // the recorded position, the torque's, is rho itself, not rho + 0, which
+    // differ only in the sign of a zero coordinate).
+    template <std::size_t J>
+    vec3<V> at_rest(stage_index<J>) noexcept {
+        record(reference_position<J>());
+        if constexpr (NB == 0)
+            return a0;
+        else
+            return other_at<J>(last_position);
     }
 
     template <std::size_t J>
@@ -335,14 +373,41 @@ struct encke_force {
 // better a model than none.
 inline constexpr double central_dominance = 0.1;
 
+// Lanes whose central body dominates by a bound on the other accelerations
+// that takes no root or division, for a decision whose caller has no use for
+// their exact value. By the mean-value theorem on x/|x|^3 (whose Jacobian has
+// norm 2/|x|^3), body b's tidal term at r obeys
+//   |tidal_b| <= 2 mu_b |r| / (|r_b| - |r|)^3   for |r| < |r_b|.
+// A lane with |a0| and every body's bound within a share 1/(NB + 1) of half
+// the limit passes the exact test as well (by a factor 2, far beyond the
+// rounding of either), so a lane this clears is decided as the exact test
+// decides it. LEO to GEO lanes with Moon and Sun are cleared by 2-3 orders of
+// magnitude; lanes near the Moon are not, and take the exact test.
+template <int NB, class V>
+inline typename lane_ops<V>::mask clearly_dominant(const kepler_start<V>& k, const vec3<V>& a0,
+                                                   const stage_bodies& st, double mu) noexcept {
+    const V share = V(0.5 * central_dominance * mu / double(NB + 1)) * (k.inv_r0 * k.inv_r0);
+    auto m = norm2(a0) <= share * share;
+    static_for<NB>([&](auto b_index) {
+        constexpr std::size_t b = decltype(b_index)::value;
+        const V gap = V(st.distance[b]) - k.r0_norm;  // <= |r_b - r| (false below for gap <= 0)
+        m = m && (V(2.0 * st.mu[b]) * k.r0_norm <= share * (gap * gap * gap));
+    });
+    return m;
+}
+
 // other_known: whether `other` was set to the other accelerations at the
 // step start (not needed, so not formed, when no lane passes the threshold or
-// the mode is not automatic).
+// the mode is not automatic, or - exact_wanted false: the caller does not take
+// them - when the bound of clearly_dominant clears every lane that passes it).
+// central_only: the batch feels nothing but the central body (two-body
+// kernel, a0 = 0), which then dominates trivially (other = 0 passes the test).
 template <int NB, class V>
 inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, const vec3<V>& a0,
                                                     const typename lane_ops<V>::mask& alive, const V& h,
                                                     const stage_bodies& first_stage, const step_block& block,
-                                                    vec3<V>& other, bool& other_known) noexcept {
+                                                    bool central_only, bool exact_wanted, vec3<V>& other,
+                                                    bool& other_known) noexcept {
     using L = lane_ops<V>;
     other_known = false;
     if (block.stabilise == stabilise_mode_code::off) return alive && (h != h);  // none
@@ -356,7 +421,8 @@ inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, con
     const V n_sq = L::select(alpha > V(0.0), mean_motion_sq, L::max(mean_motion_sq, local_rate_sq));
     const double limit = block.stabilise_threshold * 2.0 * 3.14159265358979323846;
     auto m = alive && ((h * h) * n_sq > V(limit * limit));
-    if (L::any(m)) {
+    if (!central_only && L::any(m)) {
+        if (!exact_wanted && L::all(clearly_dominant<NB>(k, a0, first_stage, mu) || !m)) return m;
         other = perturbing_acceleration<NB>(k.r0(), a0, first_stage);
         other_known = true;
         // |other| <= 0.1 mu / r^2, squared: |other|^2 <= 0.01 mu^2 / r^4.

@@ -19,6 +19,8 @@
 // other lanes of the batch. noexcept, no library transcendental functions.
 #pragma once
 
+#include <limits>
+
 #include "stumpff.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
@@ -37,37 +39,58 @@ struct kepler_start {
     V v0_sq;        // |v0|^2
     V alpha;        // 2/r0 - v0^2/mu = 1/a (negative for hyperbolas)
     V one_minus_alpha_r0;
-    V revolutions_per_second_sq;  // (n / (2 pi))^2 for elliptic lanes, 0 otherwise
     double sqrt_mu, inv_sqrt_mu;
+    double mu_over_4_pi_sq;  // mu / (4 pi^2): (n / (2 pi))^2 = mu alpha^3 / (4 pi^2)
 };
 
+// mu and the constants every solve derives from it, formed once per block: a
+// scalar root or division per batch and step would take the divider (the
+// same unit the lanes' own roots and divisions queue for) for nothing.
+struct kepler_mu {
+    double mu, sqrt_mu, inv_sqrt_mu, inv_mu;
+    explicit kepler_mu(double m) noexcept
+        : mu(m), sqrt_mu(std::sqrt(m)), inv_sqrt_mu(1.0 / std::sqrt(m)), inv_mu(1.0 / m) {}
+};
+
+// Fills k in place (a tile's array element: no copy of the struct).
 template <class V>
-inline kepler_start<V> make_kepler_start(const vec3<V>& r0, const vec3<V>& v0, double mu) noexcept {
+inline void set_kepler_start(kepler_start<V>& k, const vec3<V>& r0, const vec3<V>& v0, const kepler_mu& m) noexcept {
     using L = lane_ops<V>;
-    kepler_start<V> k;
     k.position = &r0;
     k.velocity = &v0;
-    k.sqrt_mu = std::sqrt(mu);
-    k.inv_sqrt_mu = 1.0 / k.sqrt_mu;
+    k.sqrt_mu = m.sqrt_mu;
+    k.inv_sqrt_mu = m.inv_sqrt_mu;
     k.r0_norm = L::sqrt(norm2(r0));
     k.inv_r0 = V(1.0) / k.r0_norm;
     k.sigma0 = dot(r0, v0) * V(k.inv_sqrt_mu);
     k.v0_sq = norm2(v0);
-    k.alpha = L::fma(V(2.0), k.inv_r0, -k.v0_sq * V(1.0 / mu));
+    k.alpha = L::fma(V(2.0), k.inv_r0, -k.v0_sq * V(m.inv_mu));
     k.one_minus_alpha_r0 = L::fma(-k.alpha, k.r0_norm, V(1.0));
-    // (n / (2 pi))^2 = mu alpha^3 / (4 pi^2): whole revolutions are dropped
-    // (its root is only taken when some lane has one).
     constexpr double inv_two_pi = 1.0 / (2.0 * 3.14159265358979323846);
-    k.revolutions_per_second_sq =
-        L::select(k.alpha > V(0.0), V(mu * inv_two_pi * inv_two_pi) * (k.alpha * k.alpha * k.alpha), V(0.0));
+    k.mu_over_4_pi_sq = m.mu * inv_two_pi * inv_two_pi;
+}
+
+template <class V>
+inline kepler_start<V> make_kepler_start(const vec3<V>& r0, const vec3<V>& v0, double mu) noexcept {
+    kepler_start<V> k;
+    set_kepler_start(k, r0, v0, kepler_mu(mu));
     return k;
+}
+
+// (n / (2 pi))^2 for elliptic lanes, 0 otherwise: whole revolutions are
+// dropped (its root is only taken when some lane has one). Formed where it is
+// used: short arcs, the usual steps, never need it (chi_guess).
+template <class V>
+inline V revolutions_per_second_sq(const kepler_start<V>& k) noexcept {
+    using L = lane_ops<V>;
+    return L::select(k.alpha > V(0.0), V(k.mu_over_4_pi_sq) * (k.alpha * k.alpha * k.alpha), V(0.0));
 }
 
 // Whether dt covers more than half a revolution, |dt| n / (2 pi) > 1/2
 // (squared: no root): only such lanes have a whole revolution to drop.
 template <class V>
 inline typename lane_ops<V>::mask beyond_half_revolution(const kepler_start<V>& k, const V& dt) noexcept {
-    return (dt * dt) * k.revolutions_per_second_sq > V(0.25);
+    return (dt * dt) * revolutions_per_second_sq(k) > V(0.25);
 }
 
 // dt with whole revolutions of elliptic lanes dropped (same position, smaller
@@ -80,7 +103,7 @@ inline V without_revolutions(const kepler_start<V>& k, const V& dt) noexcept {
     using L = lane_ops<V>;
     const auto beyond = beyond_half_revolution(k, dt);
     if (!L::any(beyond)) return dt;
-    const V rps = L::sqrt(k.revolutions_per_second_sq);
+    const V rps = L::sqrt(revolutions_per_second_sq(k));
     const V revolutions = L::select(beyond, L::nearbyint(dt * rps), V(0.0));
     const V period = L::select(revolutions != V(0.0), V(1.0) / rps, V(0.0));
     return L::fma(-revolutions, period, dt);
@@ -126,40 +149,38 @@ template <class V>
 struct kepler_search {
     V dt;            // with whole revolutions dropped
     V scaled_dt;     // sqrt(mu) dt
-    V chi, lo, hi;   // iterate and bracket
+    V chi, lo, hi;   // iterate and bracket (set by the first update that needs it)
     typename lane_ops<V>::mask running;
-    typename lane_ops<V>::mask halley;  // lanes whose next update is Halley's (the first, from a close guess)
-    universal_functions<V> last;        // at the final chi of each stopped lane
+    typename lane_ops<V>::mask halley;  // lanes whose first update is Halley's (from a close guess)
+    universal_functions<V> last;        // at the final chi of each stopped lane (set by the first update)
 };
 
-// Starts the search for chi(dt_in) from the guess chi0. Lanes whose mask is
+// Starts the search for chi(dt) from the guess chi0; dt has its whole
+// revolutions dropped already (without_revolutions; chi_guess does it for the
+// lanes it cares for, which include the active ones). Lanes whose mask is
 // false are not iterated (their result is garbage, not used); close: the
 // lanes whose chi0 is the short-arc series (their first update is Halley's).
 template <class V>
-inline kepler_search<V> kepler_begin(const kepler_start<V>& k, const V& dt_in, const V& chi0,
-                                     const typename lane_ops<V>::mask& active,
-                                     const typename lane_ops<V>::mask& close) noexcept {
+inline void kepler_begin(kepler_search<V>& s, const kepler_start<V>& k, const V& dt, const V& chi0,
+                         const typename lane_ops<V>::mask& active, const typename lane_ops<V>::mask& close) noexcept {
     using L = lane_ops<V>;
-    kepler_search<V> s;
-    s.dt = without_revolutions(k, dt_in);
+    s.dt = dt;
     s.scaled_dt = V(k.sqrt_mu) * s.dt;
-    // F(0) = -sqrt(mu) dt: chi has the sign of dt. Bracket [lo, hi].
-    const V inf(1.0 / 0.0);
-    s.lo = L::select(s.dt >= V(0.0), V(0.0), -inf);
-    s.hi = L::select(s.dt >= V(0.0), inf, V(0.0));
     s.chi = L::select(s.dt == V(0.0), V(0.0), chi0);
     s.running = active;
     s.halley = close;
-    s.last = {V(1.0), V(0.0), V(0.0), V(0.0)};
-    return s;
 }
 
 // One evaluation and Laguerre update (Conway 1986, n = 5), or Halley's for
-// the lanes marked so. Returns whether any lane is still running.
-template <class V>
+// the lanes marked so (First: the search's first update, the only one that
+// may be Halley's). Returns whether any lane is still running. The first
+// update also sets what kepler_begin leaves open: the functions of every
+// lane (those of a lane that goes on are replaced when it stops, and a lane
+// that never stops fails as NaN) and, only when some lane goes on, the bracket.
+template <bool First, class V>
 inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexcept {
     using L = lane_ops<V>;
-    const V inf(1.0 / 0.0);
+    const V inf(std::numeric_limits<double>::infinity());
     const universal_functions<V> u = universal_at(k, s.chi, s.running);
     const V f = L::fma(k.r0_norm, u.u1, L::fma(k.sigma0, u.u2, u.u3 - s.scaled_dt));
     const V r = L::fma(k.r0_norm, u.u0, L::fma(k.sigma0, u.u1, u.u2));
@@ -167,30 +188,45 @@ inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexce
     // Halley: dchi = 2 F F' / (2 F'^2 - F F''). Laguerre:
     // dchi = 5 F / (F' + sign(F') sqrt(|16 F'^2 - 20 F F''|)), F' = r > 0.
     // (Laguerre's is only formed when a running lane takes it.)
-    V step = (V(2.0) * f * r) / L::fma(V(2.0) * r, r, -f * dr);
-    if (!L::all(s.halley || !s.running)) {
+    V step;
+    const auto laguerre = [&] {
         const V disc = L::abs(L::fma(V(16.0) * r, r, V(-20.0) * f * dr));
-        step = L::select(s.halley, step, (V(5.0) * f) / (r + L::sqrt(disc)));
+        return (V(5.0) * f) / (r + L::sqrt(disc));
+    };
+    if constexpr (First) {
+        // (Halley's in the form F F' / (F'^2 - F F''/2): the same rounded
+        // value, the factors 2 being exact, with three operations fewer.)
+        step = (f * r) / L::fma(r, r, V(-0.5) * (f * dr));
+        if (!L::all(s.halley || !s.running)) step = L::select(s.halley, step, laguerre());
+    } else {
+        step = laguerre();
     }
-    s.halley = typename L::mask(false);  // later updates: Laguerre's
     V next = s.chi - step;
     const auto done = s.running && (L::abs(step) <= V(kepler_last_update) * L::abs(s.chi));
-    // Carry the functions from chi to next = chi + d (Taylor, second order).
-    const V d = -step;
-    const V half_d2 = V(0.5) * d * d;
+    // Carry the functions from chi to next = chi + d, d = -step (Taylor,
+    // second order; written with step: the same products, signs folded).
+    const V half_d2 = V(0.5) * step * step;
     const V alpha_u1 = k.alpha * u.u1;
-    const universal_functions<V> carried{L::fma(-alpha_u1, d, L::fma(-k.alpha * u.u0, half_d2, u.u0)),
-                                         L::fma(u.u0, d, L::fma(-alpha_u1, half_d2, u.u1)),
-                                         L::fma(u.u1, d, L::fma(u.u0, half_d2, u.u2)),
-                                         L::fma(u.u2, d, L::fma(u.u1, half_d2, u.u3))};
-    s.last = {L::select(done, carried.u0, s.last.u0), L::select(done, carried.u1, s.last.u1),
-              L::select(done, carried.u2, s.last.u2), L::select(done, carried.u3, s.last.u3)};
+    const universal_functions<V> carried{L::fma(alpha_u1, step, L::fnma(k.alpha * u.u0, half_d2, u.u0)),
+                                         L::fnma(u.u0, step, L::fnma(alpha_u1, half_d2, u.u1)),
+                                         L::fnma(u.u1, step, L::fma(u.u0, half_d2, u.u2)),
+                                         L::fnma(u.u2, step, L::fma(u.u1, half_d2, u.u3))};
+    if constexpr (First)
+        s.last = carried;
+    else
+        s.last = {L::select(done, carried.u0, s.last.u0), L::select(done, carried.u1, s.last.u1),
+                  L::select(done, carried.u2, s.last.u2), L::select(done, carried.u3, s.last.u3)};
     // Every lane still running stops now (the usual case with a good guess):
     // the bracket is not needed again, and a stopping lane takes next anyway.
     if (L::all(done || !s.running)) {
         s.chi = L::select(s.running, next, s.chi);
         s.running = s.running && !done;
         return false;
+    }
+    if constexpr (First) {
+        // F(0) = -sqrt(mu) dt: chi has the sign of dt. Bracket [lo, hi].
+        s.lo = L::select(s.dt >= V(0.0), V(0.0), -inf);
+        s.hi = L::select(s.dt >= V(0.0), inf, V(0.0));
     }
     s.lo = L::select(s.running && f < V(0.0), L::max(s.lo, s.chi), s.lo);
     s.hi = L::select(s.running && f > V(0.0), L::select(s.hi < s.chi, s.hi, s.chi), s.hi);
@@ -205,26 +241,35 @@ inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexce
     return L::any(s.running);
 }
 
-// The state at the search's final chi (lanes that never stopped within
-// kepler_max_iterations get NaN and fail as non-finite).
+// The state at the search's final chi, written to r and v (a tile's arrays:
+// no copy), and its distance (lanes that never stopped within
+// kepler_max_iterations get a NaN position and fail as non-finite; their
+// velocity and distance are garbage, unused).
+template <class V>
+struct kepler_end {
+    V r_norm, inv_r;
+    V chi;  // the universal anomaly reached
+};
+
 template <bool NeedVelocity, class V>
-inline kepler_state<V> kepler_finish(const kepler_start<V>& k, const kepler_search<V>& s) noexcept {
+inline kepler_end<V> kepler_finish(const kepler_start<V>& k, const kepler_search<V>& s, vec3<V>& r,
+                                   vec3<V>& v) noexcept {
     using L = lane_ops<V>;
     const universal_functions<V>& u = s.last;
-    const V failed = L::select(s.running, V(0.0 / 0.0), V(1.0));
+    const V failed = L::select(s.running, V(std::numeric_limits<double>::quiet_NaN()), V(1.0));
     // f = 1 - U2/r0, g = dt - U3/sqrt(mu), fdot = -sqrt(mu) U1/(r r0), gdot = 1 - U2/r.
     const V f = L::fma(-u.u2, k.inv_r0, V(1.0)) * failed;
     const V g = L::fma(-u.u3, V(k.inv_sqrt_mu), s.dt);
-    kepler_state<V> out;
-    out.r = fma3(f, k.r0(), g * k.v0());
+    kepler_end<V> out;
     out.r_norm = L::fma(k.r0_norm, u.u0, L::fma(k.sigma0, u.u1, u.u2));
     out.inv_r = V(1.0) / out.r_norm;
     out.chi = s.chi;
     if constexpr (NeedVelocity) {
         const V fdot = (V(-k.sqrt_mu) * u.u1) * (k.inv_r0 * out.inv_r);
         const V gdot = L::fma(-u.u2, out.inv_r, V(1.0));
-        out.v = fma3(fdot, k.r0(), gdot * k.v0());
+        v = fma3(fdot, k.r0(), gdot * k.v0());
     }
+    r = fma3(f, k.r0(), g * k.v0());
     return out;
 }
 
@@ -233,10 +278,17 @@ inline kepler_state<V> kepler_finish(const kepler_start<V>& k, const kepler_sear
 template <bool NeedVelocity, class V>
 inline kepler_state<V> kepler_solve(const kepler_start<V>& k, const V& dt, const V& chi0,
                                     const typename lane_ops<V>::mask& active) noexcept {
-    kepler_search<V> s = kepler_begin(k, dt, chi0, active, typename lane_ops<V>::mask(false));
-    for (int it = 0; it < kepler_max_iterations && kepler_iterate(k, s); ++it) {
-    }
-    return kepler_finish<NeedVelocity>(k, s);
+    kepler_search<V> s;
+    kepler_begin(s, k, without_revolutions(k, dt), chi0, active, typename lane_ops<V>::mask(false));
+    if (kepler_iterate<true>(k, s))
+        for (int it = 1; it < kepler_max_iterations && kepler_iterate<false>(k, s); ++it) {
+        }
+    kepler_state<V> out;
+    const kepler_end<V> end = kepler_finish<NeedVelocity>(k, s, out.r, out.v);
+    out.r_norm = end.r_norm;
+    out.inv_r = end.inv_r;
+    out.chi = end.chi;
+    return out;
 }
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

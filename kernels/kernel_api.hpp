@@ -18,6 +18,7 @@ struct stage_bodies {
     double position[max_third_bodies][3];  // geocentric, m
     double mu[max_third_bodies];           // m^3/s^2
     double indirect[max_third_bodies][3];  // mu_b r_b / |r_b|^3, m/s^2
+    double distance[max_third_bodies];     // |r_b|, m
 };
 
 // Views of swarm_state's attitude arrays (SPEC section 5).

@@ -164,6 +164,10 @@ inline void scatter(double* p, const std::size_t* lane, const V& v) noexcept {
 template <std::size_t J>
 using stage_index = std::integral_constant<std::size_t, J>;
 
+// Tag of the step forms that start from rest (d = 0, d' = 0: Encke's
+// deviation, kernels/encke.hpp); see rk_step.hpp and symplectic_step.hpp.
+struct from_rest {};
+
 // Calls f(std::integral_constant<std::size_t, I>{}) for I = 0..N-1, unrolled at
 // compile time so that tableau coefficients are constants (zeros vanish).
 template <std::size_t N, class F>

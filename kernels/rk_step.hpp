@@ -164,8 +164,7 @@ struct nystrom_coefficients {
 // and 1 of every tableau, where (A^2)_jk = 0 - asks the force functor for its
 // value at rest instead of evaluating it at d = 0. The same step as the
 // general stage with r = v = 0 (the stage sums are grouped differently, so
-// not always the same last bits).
-struct from_rest {};
+// not always the same last bits). (The tag, from_rest, is in lane_math.hpp.)
 
 template <const auto& T>
 struct rk_step {

@@ -106,11 +106,13 @@ template <class V>
 inline stumpff_values<V> stumpff(const V& psi, const typename lane_ops<V>::mask& care) noexcept {
     using L = lane_ops<V>;
     const auto short_arc = L::abs(psi) <= V(stumpff_short_limit);
-    const stumpff_values<V> s = stumpff_short(psi);
-    if (L::all(short_arc || !care)) return s;
-    const stumpff_values<V> a = stumpff_any(psi);
-    return {L::select(short_arc, s.c0, a.c0), L::select(short_arc, s.c1, a.c1), L::select(short_arc, s.c2, a.c2),
-            L::select(short_arc, s.c3, a.c3)};
+    stumpff_values<V> s = stumpff_short(psi);
+    if (!L::all(short_arc || !care)) {
+        const stumpff_values<V> a = stumpff_any(psi);
+        s = {L::select(short_arc, s.c0, a.c0), L::select(short_arc, s.c1, a.c1), L::select(short_arc, s.c2, a.c2),
+             L::select(short_arc, s.c3, a.c3)};
+    }
+    return s;
 }
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

@@ -40,6 +40,27 @@ struct composition_step {
         s.v = fma3(V(C.w[K]) * h, force(stage_index<K>{}, s.r), s.v);
     }
 
+    // From rest (Encke's deviation, kernels/encke.hpp: r = v = 0 at the step
+    // start): the first drift leaves the position exactly zero (+0), so kick
+    // 0 takes the force functor's acceleration at rest - the general stage's
+    // value, bit for bit, without evaluating the central term there. Later
+    // substeps are the general ones (they do not read r and v).
+    template <std::size_t K>
+    static constexpr bool at_rest() {
+        return K == 0;
+    }
+
+    template <std::size_t K, class V, class Force>
+    static void stage(from_rest, const V& h, Force& force, scratch<V>& s) noexcept {
+        const vec3<V> zero{V(0.0), V(0.0), V(0.0)};
+        if constexpr (K == 0) {
+            s.r = zero;
+            s.v = fma3(V(C.w[0]) * h, force.at_rest(stage_index<0>{}), zero);
+        } else {
+            stage<K>(zero, zero, h, force, s);
+        }
+    }
+
     template <class V>
     static void finish(vec3<V>& r, vec3<V>& v, const V& h, const scratch<V>& s) noexcept {
         constexpr double d = drift(C.substeps);

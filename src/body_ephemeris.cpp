@@ -66,6 +66,7 @@ kernels::stage_bodies stage_bodies_at(const force_model& forces, const body_ephe
             st.indirect[b][c] = k * rb[c];
         }
         st.mu[b] = mu;
+        st.distance[b] = d;
         ++b;
     };
     if (forces.moon) add(pos.moon, constants::mu_moon);

@@ -3,11 +3,14 @@
 // per-lane mode decisions, lane independence and ISA agreement.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "body_ephemeris.hpp"
+#include "evaluation_times.hpp"
 #include "population.hpp"
 #include "swarmprop/constants.hpp"
 #include "swarmprop/errors.hpp"
@@ -252,6 +255,90 @@ TEST_CASE("automatic and forced stabilisation give the same bits with Moon and S
             REQUIRE(automatic.data(component::stabilised_steps)[i] == double(summary.steps));
             CHECK(automatic.position(i) == always.position(i));
             CHECK(automatic.velocity(i) == always.velocity(i));
+        }
+    }
+}
+
+// The dominance half of the mode decision (kernels/encke.hpp): a lane is
+// stabilised when a0 + the tidal terms at its start position (bodies at the
+// method's first stage time) are at most 0.1 mu / r^2. SY2's first stage is
+// not at the step start, so its decision first tries the root-free bound
+// (clearly_dominant) and only takes the exact terms for lanes the bound
+// cannot clear (a batch with such a lane takes them for all its lanes); RK4
+// takes them always (its stage 0 reuses them). Circular lanes from 7,000 km
+// out to 2 million km and a few beside the Moon, with a threshold so low that
+// every lane passes the step-fraction half: after one step, stabilised_steps
+// must be the rule evaluated here in double, for both methods and every ISA
+// (lanes within 1e-6 of the boundary are not compared). The scalar kernel's
+// batches are single lanes, so there every lane the bound clears is decided
+// by the bound alone: one it cleared wrongly would show, as would an exact
+// path left out; the population has lanes of all three kinds (cleared by the
+// bound, passing only the exact test, failing it).
+TEST_CASE("the central-body dominance decision follows its definition with Moon and Sun", "[encke]") {
+    const double mu = constants::mu_earth;
+    propagator_options o;
+    o.threads = 1;
+    set_epoch_iso(o.forces, "2024-03-01T00:00:00");
+    o.stabilise = stabilise_mode::automatic;
+    o.stabilise_threshold = 1e-12;
+    const double h = 10.0;
+    const detail::body_ephemeris ephemeris(o.forces);
+    std::vector<Eigen::Vector3d> positions;
+    for (int i = 0; i < 48; ++i) {
+        const double r = 7000e3 * std::pow(2e9 / 7000e3, double(i) / 47.0);
+        const double phase = 0.7 * double(i), tilt = 0.3 * double(i % 5);
+        positions.emplace_back(r * std::cos(phase), r * std::sin(phase) * std::cos(tilt),
+                               r * std::sin(phase) * std::sin(tilt));
+    }
+    const auto moon_at_epoch = ephemeris.at(0.0).moon;
+    const Eigen::Vector3d moon(moon_at_epoch[0], moon_at_epoch[1], moon_at_epoch[2]);
+    for (const double offset : {5e6, 2e7, 6e7})
+        positions.push_back(moon + Eigen::Vector3d(offset, -0.5 * offset, 0.2 * offset));
+    swarm_state init(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        const Eigen::Vector3d r = positions[i];
+        const Eigen::Vector3d v = std::sqrt(mu / r.norm()) * r.unitOrthogonal();
+        init.set_lane(i, r, v);
+    }
+    for (const isa which : {isa::scalar, isa::sse2, isa::avx2, isa::avx512}) {
+        if (!isa_supported(which)) continue;
+        o.kernel_isa = which;
+        for (const method_id m : {method_id::sy2, method_id::rk4}) {
+            o.method = m;
+            swarm_state state = init;
+            propagator(o).propagate(state, 0.0, h, h);
+            const double t_first = detail::evaluation_times(m)[0] * h;
+            const auto bodies = ephemeris.at(t_first);
+            const Eigen::Vector3d body[2] = {{bodies.moon[0], bodies.moon[1], bodies.moon[2]},
+                                             {bodies.sun[0], bodies.sun[1], bodies.sun[2]}};
+            const double mu_body[2] = {constants::mu_moon, constants::mu_sun};
+            int compared = 0, stabilised = 0, cleared_by_bound = 0;
+            for (std::size_t i = 0; i < positions.size(); ++i) {
+                const Eigen::Vector3d& r = positions[i];
+                Eigen::Vector3d other = Eigen::Vector3d::Zero();
+                bool cleared =
+                    true;  // by the bound of clearly_dominant (a share of a third of half the limit)
+                const double share = 0.5 * 0.1 * mu / 3.0 / r.squaredNorm();
+                for (int b = 0; b < 2; ++b) {
+                    const Eigen::Vector3d d = body[b] - r;
+                    other += mu_body[b] * (d / std::pow(d.norm(), 3) - body[b] / std::pow(body[b].norm(), 3));
+                    cleared = cleared &&
+                              2.0 * mu_body[b] * r.norm() <= share * std::pow(body[b].norm() - r.norm(), 3);
+                }
+                const double ratio = other.norm() / (0.1 * mu / r.squaredNorm());
+                if (std::abs(ratio - 1.0) < 1e-6) continue;
+                ++compared;
+                const bool expected = ratio < 1.0;
+                stabilised += expected;
+                cleared_by_bound += cleared;
+                INFO(isa_name(which) << ", " << method(m).name << ", lane " << i << " at " << r.norm()
+                                     << " m: |other| / limit = " << ratio);
+                CHECK(state.data(component::stabilised_steps)[i] == (expected ? 1.0 : 0.0));
+            }
+            CHECK(compared >= 48);
+            CHECK(cleared_by_bound > 8);
+            CHECK(stabilised - cleared_by_bound > 2);
+            CHECK(compared - stabilised > 8);
         }
     }
 }
