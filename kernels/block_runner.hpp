@@ -323,6 +323,10 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
     constexpr bool with_attitude = !std::is_same_v<AttStep, no_attitude>;
     constexpr bool deferred_checks = !CheckEveryStep;
     constexpr bool fused = deferred_checks && !Stabilise && !with_attitude;
+    // Fused, with the first evaluation at the step start (every Runge-Kutta
+    // method, L/s, L/d, Q; not the compositions, which drift first): that
+    // evaluation of step n+1 forms |r1|^2 of step n, the deferred check's.
+    constexpr bool start_r2_reused = fused && stage_fractions<M>[0] == 0.0;
     using Step = step_for<M>;
     using mask = typename L::mask;
     constexpr std::size_t W = L::width;
@@ -358,6 +362,10 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
     const kepler_mu mu_constants(block.mu_central);
     if constexpr (!Stabilise)
         for (std::size_t t = 0; t < T; ++t) any_cowell[t] = true;
+    // Whether some batch of the tile has stage work this step: none when every
+    // batch is pure Kepler and stabilised (two-body LEO at long steps), whose
+    // step is its reference's end point alone.
+    bool stage_work = true;
     std::size_t failed = 0;
     for (std::size_t i = begin; i < end; i += T * W) {
         // (A ternary, not std::min: no inline function shared with baseline code.)
@@ -386,12 +394,14 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
                 for_each_batch<G>(batches, [&](std::size_t t) {
                     set_kepler_start(start[t], b[t].r, b[t].v, mu_constants);
                 });
+                stage_work = false;
                 for (std::size_t t = 0; t < batches; ++t) {
                     stabilised[t] = stabilised_lanes<NB>(start[t], b[t].a0, b[t].alive, h, st[0], block,
                                                          pure_kepler[t], stage_fractions<M>[0] == 0.0, start_other[t],
                                                          start_other_known[t]);
                     any_stabilised[t] = L::any(stabilised[t]);
                     any_cowell[t] = L::any(b[t].alive && !stabilised[t]);
+                    stage_work = stage_work | any_cowell[t] | (any_stabilised[t] & !pure_kepler[t]);
                 }
                 make_encke_references<E, stage_fractions<M>, stage_at_rest<M>>(
                     start, stabilised, any_stabilised, pure_kepler, batches, h, block.mu_central, reference);
@@ -424,7 +434,7 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
                             AttStep::template stage<J>(position, position_r5, at[t].a, h, torques, at[t].s);
                     }
                 };
-                if (!fused || J > 1 || n == 0) for_each_batch<G_stages>(batches, stage_of);
+                if (stage_work && (!fused || J > 1 || n == 0)) for_each_batch<G_stages>(batches, stage_of);
             });
             const bool next_step = fused && n + 1 < block.n_steps;
             const V h_next(next_step ? block.h[n + 1] : 0.0);
@@ -436,14 +446,21 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
                 vec3<V> v1 = b[t].v;
                 if (!Stabilise || any_cowell[t]) Step::finish(r1, v1, h, s[t]);
                 if (Stabilise && any_stabilised[t]) {
-                    vec3<V> dr{V(0.0), V(0.0), V(0.0)}, dv = dr;
-                    if (!pure_kepler[t]) deviation_finish<Step>(dr, dv, h, deviation[t]);
-                    // Rectification: the new osculating state.
-                    r1 = select3(stabilised[t], reference[t].r_end + dr, r1);
-                    v1 = select3(stabilised[t], reference[t].v_end + dv, v1);
+                    // Rectification: the new osculating state, the reference's
+                    // end point plus the deviation (which stays zero, so it
+                    // is not added, in a pure-Kepler batch).
+                    if (pure_kepler[t]) {
+                        r1 = select3(stabilised[t], reference[t].r_end, r1);
+                        v1 = select3(stabilised[t], reference[t].v_end, v1);
+                    } else {
+                        vec3<V> dr, dv;
+                        deviation_finish<Step>(dr, dv, h, deviation[t]);
+                        r1 = select3(stabilised[t], reference[t].r_end + dr, r1);
+                        v1 = select3(stabilised[t], reference[t].v_end + dv, v1);
+                    }
                 }
                 if constexpr (deferred_checks) {
-                    closest_r2[t] = L::min(closest_r2[t], norm2(r1));
+                    if (!start_r2_reused || !next_step) closest_r2[t] = L::min(closest_r2[t], norm2(r1));
                     b[t].r = r1;
                     b[t].v = v1;
                     if constexpr (with_attitude) {
@@ -461,6 +478,7 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
                             cowell_force<NB, V> force{b[t].a0, st_next, block.mu_central, b[t].h_a0,
                                                       minus_mu_h_next};
                             Step::template stage<0>(b[t].r, b[t].v, h_next, force, s[t]);
+                            if constexpr (start_r2_reused) closest_r2[t] = L::min(closest_r2[t], force.last_r2);
                             if constexpr (E > 1)
                                 Step::template stage<1>(b[t].r, b[t].v, h_next, force, s[t]);
                         }

@@ -21,6 +21,10 @@ struct cowell_force {
     V minus_mu_h;                 // -mu h of this step
     vec3<V> last_position{};
     V last_r5{};
+    // |r|^2 at the last evaluation: for a step whose first one is at r
+    // itself, the deferred impact check's |r1|^2 of the step before
+    // (block_runner.hpp).
+    V last_r2{};
 
     template <std::size_t J>
     vec3<V> operator()(stage_index<J>, const vec3<V>& r) noexcept {
@@ -29,6 +33,7 @@ struct cowell_force {
         // (The same r2 and r2 sqrt(r2) as in acceleration(): the compiler
         // computes them once; the torque pays one multiplication.)
         const V r2 = norm2(r);
+        last_r2 = r2;
         last_r5 = r2 * (r2 * L::sqrt(r2));
         return acceleration<NB>(r, a0, stages[J], mu);
     }
@@ -42,6 +47,7 @@ struct cowell_force {
         using L = lane_ops<V>;
         last_position = r;
         const V r2 = norm2(r);
+        last_r2 = r2;
         const V r3 = r2 * L::sqrt(r2);
         last_r5 = r2 * r3;
         const V k = minus_mu_h / r3;

@@ -114,16 +114,6 @@ inline vec3<V> grouped_sum(const vec3<V>* k, const vec3<V>& init) noexcept {
         return init + grouped_sum<G>(k);
 }
 
-// c v for a coefficient known at compile time; v itself for c = 1 (the
-// product is exact then, so leaving it out changes no bit).
-template <double C, class V>
-inline vec3<V> times(const vec3<V>& v) noexcept {
-    if constexpr (C == 1.0)
-        return v;
-    else
-        return V(C) * v;
-}
-
 // The same method in Nystrom form. The acceleration depends on the position
 // only, so the velocity stages V_j = v + sum_i a_ji K_i (K_i = h A_i) can be
 // substituted into the position stages:
@@ -131,27 +121,31 @@ inline vec3<V> times(const vec3<V>& v) noexcept {
 //   r1 = r + h (sum_j b_j) v + h sum_k (b A)_k K_k,   v1 = v + sum_j b_j K_j,
 // which is algebraically the Runge-Kutta step above (Hairer, Norsett & Wanner,
 // Solving ODEs I, sec. II.14) with about half the stage sums and no position
-// increments to keep. A^2 and b A are formed at compile time.
+// increments to keep. A^2 and b A are formed at compile time. The row sums
+// are the nodes, sum_i a_ji = c_j, and sum_j b_j = 1 (the conditions every
+// consistent tableau meets exactly, Hairer et al. sec. II.1): the step takes
+// the tableau's c_j and 1 itself, not their sums rounded in double (RK4's b
+// sum to 1 - 2^-53, RK8's row of c = 0 to 2.8e-17), which would add a
+// spurious (1 - 2^-53) h v product or a v term to a stage at c = 0. (The
+// tableaux meet both to rounding: tests/test_rk_order_conditions checks the
+// row sums, and sum_j b_j = 1 is its order-1 condition.)
 template <const auto& T>
 struct nystrom_coefficients {
     static constexpr std::size_t S = T.stages;
     struct table {
-        double row_sum[S];   // sum_i a_ji (= c_j)
+        double node[S];      // c_j (= sum_i a_ji)
         double a2[S][S];     // (A^2)_jk, nonzero for k < j - 1
-        double b_sum;        // sum_j b_j (= 1)
         double ba[S];        // (b A)_k
     };
     static constexpr table value = [] {
         table t{};
         for (std::size_t j = 0; j < S; ++j) {
-            for (std::size_t i = 0; i < S; ++i) t.row_sum[j] += T.a[j][i];
+            t.node[j] = T.c[j];
             for (std::size_t k = 0; k < S; ++k)
                 for (std::size_t i = 0; i < S; ++i) t.a2[j][k] += T.a[j][i] * T.a[i][k];
         }
-        for (std::size_t j = 0; j < S; ++j) {
-            t.b_sum += T.b[j];
+        for (std::size_t j = 0; j < S; ++j)
             for (std::size_t k = 0; k < S; ++k) t.ba[k] += T.b[j] * T.a[j][k];
-        }
         return t;
     }();
     static constexpr weight_groups<S> b_groups = group_by_weight(T.b);
@@ -181,7 +175,7 @@ struct rk_step {
                       scratch<V>& s) noexcept {
         if constexpr (J == 0) {
             s.kv[0] = scaled_force(force, stage_index<J>{}, r, h);
-        } else if constexpr (N.row_sum[J] != 0.0) {
+        } else if constexpr (N.node[J] != 0.0) {
             // R_j = r + (c_j h) (v + sum_k ((A^2)_jk / c_j) K_k): the velocity-
             // like sum is formed first and added to r last by one fused
             // multiply-add, so its small terms are not rounded against |r|.
@@ -193,11 +187,11 @@ struct rk_step {
             vec3<V> sum = v;
             static_for<J>([&](auto k_index) {
                 constexpr std::size_t k = decltype(k_index)::value;
-                if constexpr (N.a2[J][k] != 0.0) sum = fma3(V(N.a2[J][k] / N.row_sum[J]), s.kv[k], sum);
+                if constexpr (N.a2[J][k] != 0.0) sum = fma3(V(N.a2[J][k] / N.node[J]), s.kv[k], sum);
             });
-            s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(V(N.row_sum[J]) * h, sum, r), h);
+            s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(V(N.node[J]) * h, sum, r), h);
         } else {
-            // (c_j = 0 after the first stage: no tableau of the registry.)
+            // (c_j = 0 after the first stage: RK8's twelfth, Fehlberg's c_12 = 0.)
             vec3<V> increment = weighted_sum<J - 1>(N.a2[J], s.kv);
             s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(h, increment, r), h);
         }
@@ -206,7 +200,7 @@ struct rk_step {
     template <class V>
     static void finish(vec3<V>& r, vec3<V>& v, const V& h, const scratch<V>& s) noexcept {
         using NC = nystrom_coefficients<T>;
-        r = fma3(h, grouped_sum<NC::ba_groups>(s.kv, times<N.b_sum>(v)), r);
+        r = fma3(h, grouped_sum<NC::ba_groups>(s.kv, v), r);
         v = grouped_sum<NC::b_groups>(s.kv, v);
     }
 
