@@ -362,9 +362,11 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
     const kepler_mu mu_constants(block.mu_central);
     if constexpr (!Stabilise)
         for (std::size_t t = 0; t < T; ++t) any_cowell[t] = true;
-    // Whether some batch of the tile has stage work this step: none when every
-    // batch is pure Kepler and stabilised (two-body LEO at long steps), whose
-    // step is its reference's end point alone.
+    // Whether some batch of the tile has stage work this step: none when no
+    // batch has a Cowell lane or a stabilised lane with a deviation to
+    // integrate (every live lane pure Kepler and stabilised: two-body LEO at
+    // long steps, whose step is its reference's end point alone). Kernels
+    // with attitude always run the stage loop, as before.
     bool stage_work = true;
     std::size_t failed = 0;
     for (std::size_t i = begin; i < end; i += T * W) {
@@ -394,7 +396,7 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
                 for_each_batch<G>(batches, [&](std::size_t t) {
                     set_kepler_start(start[t], b[t].r, b[t].v, mu_constants);
                 });
-                stage_work = false;
+                stage_work = with_attitude;
                 for (std::size_t t = 0; t < batches; ++t) {
                     stabilised[t] = stabilised_lanes<NB>(start[t], b[t].a0, b[t].alive, h, st[0], block,
                                                          pure_kepler[t], stage_fractions<M>[0] == 0.0, start_other[t],
@@ -447,17 +449,14 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
                 if (!Stabilise || any_cowell[t]) Step::finish(r1, v1, h, s[t]);
                 if (Stabilise && any_stabilised[t]) {
                     // Rectification: the new osculating state, the reference's
-                    // end point plus the deviation (which stays zero, so it
-                    // is not added, in a pure-Kepler batch).
-                    if (pure_kepler[t]) {
-                        r1 = select3(stabilised[t], reference[t].r_end, r1);
-                        v1 = select3(stabilised[t], reference[t].v_end, v1);
-                    } else {
-                        vec3<V> dr, dv;
-                        deviation_finish<Step>(dr, dv, h, deviation[t]);
-                        r1 = select3(stabilised[t], reference[t].r_end + dr, r1);
-                        v1 = select3(stabilised[t], reference[t].v_end + dv, v1);
-                    }
+                    // end point plus the deviation. In a pure-Kepler batch the
+                    // deviation stays +0 and is added all the same: an
+                    // end-point coordinate of -0 becomes +0 there as it does
+                    // in a batch that integrates its deviation.
+                    vec3<V> dr{V(0.0), V(0.0), V(0.0)}, dv = dr;
+                    if (!pure_kepler[t]) deviation_finish<Step>(dr, dv, h, deviation[t]);
+                    r1 = select3(stabilised[t], reference[t].r_end + dr, r1);
+                    v1 = select3(stabilised[t], reference[t].v_end + dv, v1);
                 }
                 if constexpr (deferred_checks) {
                     if (!start_r2_reused || !next_step) closest_r2[t] = L::min(closest_r2[t], norm2(r1));
