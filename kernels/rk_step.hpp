@@ -133,17 +133,14 @@ template <const auto& T>
 struct nystrom_coefficients {
     static constexpr std::size_t S = T.stages;
     struct table {
-        double node[S];      // c_j (= sum_i a_ji)
         double a2[S][S];     // (A^2)_jk, nonzero for k < j - 1
         double ba[S];        // (b A)_k
     };
     static constexpr table value = [] {
         table t{};
-        for (std::size_t j = 0; j < S; ++j) {
-            t.node[j] = T.c[j];
+        for (std::size_t j = 0; j < S; ++j)
             for (std::size_t k = 0; k < S; ++k)
                 for (std::size_t i = 0; i < S; ++i) t.a2[j][k] += T.a[j][i] * T.a[i][k];
-        }
         for (std::size_t j = 0; j < S; ++j)
             for (std::size_t k = 0; k < S; ++k) t.ba[k] += T.b[j] * T.a[j][k];
         return t;
@@ -175,7 +172,7 @@ struct rk_step {
                       scratch<V>& s) noexcept {
         if constexpr (J == 0) {
             s.kv[0] = scaled_force(force, stage_index<J>{}, r, h);
-        } else if constexpr (N.node[J] != 0.0) {
+        } else if constexpr (T.c[J] != 0.0) {
             // R_j = r + (c_j h) (v + sum_k ((A^2)_jk / c_j) K_k): the velocity-
             // like sum is formed first and added to r last by one fused
             // multiply-add, so its small terms are not rounded against |r|.
@@ -187,9 +184,9 @@ struct rk_step {
             vec3<V> sum = v;
             static_for<J>([&](auto k_index) {
                 constexpr std::size_t k = decltype(k_index)::value;
-                if constexpr (N.a2[J][k] != 0.0) sum = fma3(V(N.a2[J][k] / N.node[J]), s.kv[k], sum);
+                if constexpr (N.a2[J][k] != 0.0) sum = fma3(V(N.a2[J][k] / T.c[J]), s.kv[k], sum);
             });
-            s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(V(N.node[J]) * h, sum, r), h);
+            s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(V(T.c[J]) * h, sum, r), h);
         } else {
             // (c_j = 0 after the first stage: RK8's twelfth, Fehlberg's c_12 = 0.)
             vec3<V> increment = weighted_sum<J - 1>(N.a2[J], s.kv);
