@@ -6,11 +6,13 @@
 
 #include <erfa.h>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <string>
 #include <system_error>
 
+#include "swarmprop/constants.hpp"
 #include "swarmprop/errors.hpp"
 
 namespace swarmprop {
@@ -104,17 +106,21 @@ std::string bodies_name(const force_model& model) {
 }
 
 // Grammar (strict ISO 8601 calendar form, fixed field widths):
-//   YYYY-MM-DD [ T hh:mm [ :ss [ .f+ ] ] ] [ Z | " TT" ]
-// The suffixes are accepted for convenience and do not change the meaning:
-// the value is always TT (a "Z" is *not* converted from UTC).
+//   YYYY-MM-DD [ T hh:mm [ :ss [ .f+ ] ] ] [ " TT" ]
+// The value is always TT. A trailing "Z" (UTC in ISO 8601) is refused: taken
+// as TT it would be 69.184 s off since 2017 (TT - UTC = 32.184 s + leap
+// seconds), and converting it would need the leap-second table for a scale
+// the rest of the program does not use.
 void set_epoch_iso(force_model& model, std::string_view iso_tt) {
     constexpr const char* expected = "expected YYYY-MM-DD or YYYY-MM-DDThh:mm[:ss[.fff]] (TT)";
 
     std::string_view s = iso_tt;
     if (s.size() >= 3 && s.substr(s.size() - 3) == " TT")
         s.remove_suffix(3);
-    else if (!s.empty() && s.back() == 'Z')
-        s.remove_suffix(1);
+    else if (!s.empty() && (s.back() == 'Z' || s.back() == 'z'))
+        throw_option_error("--epoch", iso_tt,
+                           "a trailing 'Z' marks UTC, but the epoch is read as TT (TT = UTC + 69.184 s since "
+                           "2017): give the TT time without the 'Z'");
 
     std::size_t pos = 0;
     // Reads exactly `width` digits at pos as an integer.
@@ -203,6 +209,18 @@ void set_epoch_iso(force_model& model, std::string_view iso_tt) {
     // Commit only after everything succeeded (strong exception guarantee).
     model.epoch_jd_tt1 = d1;
     model.epoch_jd_tt2 = d2;
+}
+
+// ERFA's eraEpv00 is meant for 1900-2100 (its documentation); outside it the
+// Sun is extrapolated from series fitted to that span. JD (TT) limits:
+bool ephemeris_covers(const force_model& model, double t_first, double t_last) noexcept {
+    if (model.third_body_count() == 0) return true;
+    constexpr double jd_1900 = 2415020.5;  // 1900-01-01T00:00 TT
+    constexpr double jd_2100 = 2488069.5;  // 2100-01-01T00:00 TT
+    const double epoch = model.epoch_jd_tt1 + model.epoch_jd_tt2;
+    const double jd_first = epoch + std::min(t_first, t_last) / constants::seconds_per_day;
+    const double jd_last = epoch + std::max(t_first, t_last) / constants::seconds_per_day;
+    return !(jd_first < jd_1900 || jd_last > jd_2100);
 }
 
 }  // namespace swarmprop

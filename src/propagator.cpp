@@ -54,26 +54,21 @@ std::string number_text(double x) {
     return s.str();
 }
 
-// ERFA's eraEpv00 is meant for 1900-2100 (its documentation); outside it the
-// Sun is extrapolated from series fitted to that span. JD (TT) limits:
-constexpr double jd_1900 = 2415020.5;  // 1900-01-01T00:00 TT
-constexpr double jd_2100 = 2488069.5;  // 2100-01-01T00:00 TT
-
 // The span [t_first, t_last] (seconds after the epoch) must be where the force
-// model is valid. Throws input_error naming the times.
+// model is valid (ephemeris_covers: 1900-2100 TT with Moon or Sun). Throws
+// input_error naming the times.
 void check_time_span(const force_model& forces, double t_first, double t_last, const char* origin) {
     const double limit = 1e12;  // ~31,700 years: beyond, times are not resolved anyway
     if (std::abs(t_first) > limit || std::abs(t_last) > limit)
         throw input_error(std::string(origin) + ": times " + number_text(t_first) + " .. " +
                           number_text(t_last) + " s after the epoch are beyond +-1e12 s");
-    if (forces.third_body_count() == 0) return;
+    if (ephemeris_covers(forces, t_first, t_last)) return;
     const double epoch = forces.epoch_jd_tt1 + forces.epoch_jd_tt2;
     const double jd_first = epoch + std::min(t_first, t_last) / constants::seconds_per_day;
     const double jd_last = epoch + std::max(t_first, t_last) / constants::seconds_per_day;
-    if (jd_first < jd_1900 || jd_last > jd_2100)
-        throw input_error(std::string(origin) + ": the run spans JD " + number_text(jd_first) + " .. " +
-                          number_text(jd_last) +
-                          " (TT), outside 1900-2100 where ERFA's Sun and Moon ephemerides are valid");
+    throw input_error(std::string(origin) + ": the run spans JD " + number_text(jd_first) + " .. " +
+                      number_text(jd_last) +
+                      " (TT), outside 1900-2100 where ERFA's Sun and Moon ephemerides are valid");
 }
 
 // Every lane that will be stepped and has attitude must describe a rigid

@@ -230,6 +230,18 @@ TEST_CASE("cli: bad input is refused, naming it, and leaves no output", "[cli]")
         {"stray argument", good, [&] { auto a = args; a.push_back("extra"); return a; }(), {"'extra'"}},
         {"output directory missing", good, with(args, "--output", "no-such-dir/out.csv"), {"no-such-dir"}},
         {"output is a device", good, with(args, "--output", "/dev/null"), {"/dev/null", "not a regular file"}},
+        {"output path empty", good, with(args, "--output", ""), {"--output ''", "empty"}},
+        {"output is the input", good, with(args, "--output", "bad.csv"), {"--output 'bad.csv'", "is the input file"}},
+        {"epoch in UTC", good, with(args, "--epoch", "2024-03-01T00:00:00Z"), {"--epoch", "'Z'", "UTC", "TT"}},
+        {"epoch beyond the ephemeris", good, with(args, "--epoch", "9999-01-01"),
+         {"--epoch \"9999-01-01\"", "--duration 100", "1900-2100"}},
+        {"duration beyond the ephemeris", good, with(args, "--duration", "1e10"),
+         {"default epoch J2000.0", "--duration 1e10", "1900-2100"}},
+        // A NUL is shown as an escape: printed as a C string it would cut the message short.
+        {"NUL byte in a field", good_header + "sat-1,7000000,0,0" + std::string(1, '\0') + ",0,7546,0\n", args,
+         {"bad.csv:2", "'z'", "\"0\\x00\"", "is not a number"}},
+        {"CR-only line endings", "id,x,y,z,vx,vy,vz\rsat-1,7000000,0,0,0,7546,0\r", args,
+         {"bad.csv:1", "carriage return", "CR-only"}},
     };
     for (int i = 0; i < isa_count; ++i) {
         const isa which = static_cast<isa>(i);

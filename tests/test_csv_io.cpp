@@ -293,6 +293,22 @@ TEST_CASE("csv: structural errors", "[io]") {
     SECTION("line numbers count skipped blank lines") {
         CHECK_THAT(parse_error(header + "\n" + good_row + "\r\n\nb,1,0,0,0,7546,0\n"), Contains("objects.csv:6:"));
     }
+    SECTION("control bytes are escaped in messages") {
+        // A NUL would end the message where it is printed as a C string.
+        CHECK(parse_error(header + "a,7000000,0,0" + std::string(1, '\0') + ",0,7546,0\n") ==
+              "objects.csv:2: column 'z': \"0\\x00\" is not a number");
+        CHECK(parse_error(header + "a\x1b[2K,6000000,0,0,0,7546,0\n") ==
+              "objects.csv:2: object 'a\\x1b[2K' is inside the Earth: |r| = 6000.000 km < 6371.009 km");
+        CHECK_THAT(parse_error("id,x,y,z,vx,vy,vz,a\tb,a\tb\nsat,7000000,0,0,0,7546,0,1,2\n"),
+                   Contains("column 'a\\tb' appears twice"));
+    }
+    SECTION("CR-only line endings") {
+        CHECK(parse_error("id,x,y,z,vx,vy,vz\rsat,7000000,0,0,0,7546,0\r") ==
+              "objects.csv:1: a carriage return (CR) inside the line: the file seems to have CR-only line endings; "
+              "save it with LF or CRLF line endings");
+        CHECK_THAT(parse_error(header + "sat,7000000,0,0,0,7546,0\r\rb,7000000,0,0,0,7546,0\n"),
+                   Contains("objects.csv:2: a carriage return (CR)"));
+    }
     SECTION("long garbage is shortened in messages") {
         const std::string junk(500, 'q');
         const std::string m = parse_error(header + "a,7000000,0,0,0," + junk + ",0\n");
@@ -306,6 +322,12 @@ TEST_CASE("csv: files that cannot be read", "[io]") {
     const fs::path missing = dir / "missing.csv";
     CHECK_THAT(error_of([&] { (void)read_objects_csv(missing); }), Contains(missing.string()));
     CHECK_THAT(error_of([&] { (void)read_objects_csv(dir); }), Contains("is a directory"));
+    // A read error (here EIO: /proc/self/mem is not mapped at offset 0) names
+    // the file, as input_error, not the stream library's exception.
+    if (fs::exists("/proc/self/mem")) {
+        CHECK_THAT(error_of([&] { (void)read_objects_csv("/proc/self/mem"); }),
+                   Contains("reading '/proc/self/mem' failed"));
+    }
     // Messages from a real file carry its path as given.
     const fs::path file = dir / "objects.csv";
     write_text(file, header + "sat,7000000,0,0,1.2.3,7546,0\n");

@@ -84,7 +84,6 @@ TEST_CASE("set_epoch_iso converts TT calendar dates to two-part Julian dates", "
     SECTION("accepted forms") {
         CHECK(epoch_jd(epoch_of("2000-01-01")) == 2451544.5);
         CHECK(epoch_jd(epoch_of("2000-01-01T12:00")) == 2451545.0);
-        CHECK(epoch_jd(epoch_of("2000-01-01T12:00:00Z")) == 2451545.0);
         CHECK(epoch_jd(epoch_of("2000-01-01T12:00:00 TT")) == 2451545.0);
         CHECK(epoch_jd(epoch_of("2000-01-01T12:00:00.000")) == 2451545.0);
     }
@@ -123,6 +122,31 @@ TEST_CASE("set_epoch_iso errors name the text and the bad field", "[force_model]
         CHECK_THROWS_WITH(set_epoch_iso(m, bad),
                           Contains("--epoch \"" + std::string(bad) + "\"") && Contains("expected"));
     }
+}
+
+TEST_CASE("set_epoch_iso refuses a UTC epoch instead of reading it as TT", "[force_model]") {
+    // ISO 8601's "Z" is UTC; read as TT it would put the epoch 69.184 s off (2017 on).
+    force_model m;
+    for (const char* utc : {"2000-01-01T12:00:00Z", "2024-03-01Z", "2024-03-01T00:00z"}) {
+        INFO(utc);
+        CHECK_THROWS_WITH(set_epoch_iso(m, utc),
+                          Contains("--epoch \"" + std::string(utc) + "\"") && Contains("'Z' marks UTC"));
+    }
+    CHECK(epoch_jd(m) == constants::jd_j2000);  // untouched
+}
+
+TEST_CASE("ephemeris_covers: 1900-2100 TT with Moon or Sun, anything two-body", "[force_model]") {
+    force_model m = epoch_of("2099-12-31T00:00");
+    CHECK(ephemeris_covers(m, 0.0, 86400.0));               // ends at 2100-01-01T00:00 exactly
+    CHECK_FALSE(ephemeris_covers(m, 0.0, 86400.0 + 1.0));
+    CHECK(ephemeris_covers(m, 86400.0, -1e9));              // either order
+    m = epoch_of("1900-01-01");
+    CHECK(ephemeris_covers(m, 0.0, 60.0));
+    CHECK_FALSE(ephemeris_covers(m, -1.0, 60.0));
+    m.moon = false;
+    CHECK_FALSE(ephemeris_covers(m, -1.0, 60.0));  // the Sun alone needs it too
+    m.sun = false;
+    CHECK(ephemeris_covers(m, -1e11, 1e11));         // two-body: no ephemeris
 }
 
 TEST_CASE("set_epoch_iso leaves the model untouched on error", "[force_model]") {

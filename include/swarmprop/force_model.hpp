@@ -34,11 +34,19 @@ SWARMPROP_API force_model parse_bodies(std::string_view text, force_model base =
 SWARMPROP_API std::string bodies_name(const force_model& model);
 
 // Parses an ISO-8601 TT epoch "YYYY-MM-DD", "YYYY-MM-DDTHH:MM[:SS[.fff]]" (an
-// optional trailing "Z" or " TT" is accepted and ignored: the value is taken as
-// TT) and stores it in model.epoch_jd_tt1/2 as ERFA's eraDtf2d splits it (JD of
-// 0h, fraction of the day). Throws input_error naming the text and the field,
+// optional trailing " TT" is accepted; a trailing "Z", ISO 8601's mark of UTC,
+// is refused rather than read as TT, which would put the epoch ~69 s off) and
+// stores it in model.epoch_jd_tt1/2 as ERFA's eraDtf2d splits it (JD of 0h,
+// fraction of the day). Throws input_error naming the text and the field,
 // e.g. `--epoch "2024-13-01": month 13 out of range 1..12`; the model is left
 // unchanged then.
 SWARMPROP_API void set_epoch_iso(force_model& model, std::string_view iso_tt);
+
+// Whether the times t_first .. t_last (seconds after the epoch, either order)
+// lie where the model's third-body positions are valid: 1900-01-01 to
+// 2100-01-01 TT, the span ERFA's eraEpv00 is meant for. Always true for the
+// two-body model (no ephemeris). propagator refuses runs outside it; callers
+// can ask first and name their own options.
+SWARMPROP_API bool ephemeris_covers(const force_model& model, double t_first, double t_last) noexcept;
 
 }  // namespace swarmprop

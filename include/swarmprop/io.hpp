@@ -17,14 +17,17 @@
 // field allowed) and be finite; ids are unique and non-empty; no object may lie
 // inside the Earth (|r| < constants::earth_mean_radius). Fields may be quoted
 // RFC 4180 style ("a,b" and "say ""hi"""), but a quoted field cannot span lines.
-// Line ends may be LF or CRLF; a final newline is optional; a UTF-8 byte-order
-// mark is skipped; lines that are completely empty are skipped.
+// Line ends may be LF or CRLF (a carriage return elsewhere, as in a file with
+// CR-only line ends, is an error); a final newline is optional; a UTF-8
+// byte-order mark is skipped; lines that are completely empty are skipped.
 //
 // Every problem throws input_error naming the file, the 1-based line, the
-// column and the offending text, e.g.
+// column and the offending text (control bytes in it written as escapes such
+// as \x00), e.g.
 //   objects.csv:17: column 'vx': "1.2.3" is not a number
 //
-// Output: header `id,x,y,z,vx,vy,vz[,attitude][,extra...],status`, one row per object in
+// Output: header `id,x,y,z,vx,vy,vz[,attitude][,extra...],status` (the CLI's
+// one extra column is stabilised_steps), one row per object in
 // lane order, numbers with 17 significant digits so that reading the file back
 // gives bit-identical doubles. [attitude] is all 14 attitude columns
 // (qw .. damping) when the state has attitude arrays, with empty fields for

@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include "cli/cli_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/ephemeris_span.hpp"
 #include "cli/options.hpp"
 #include "cli/output_check.hpp"
 #include "cli/values.hpp"
@@ -93,12 +95,13 @@ propagate_request parse_request(const parsed_options& options) {
     }
     if (const auto epoch = options.value("epoch")) {
         set_epoch_iso(request.options.forces, *epoch);
-        // set_epoch_iso takes a trailing "Z" or " TT" as TT as well; show one suffix.
+        // set_epoch_iso takes a trailing " TT" as well; show it once.
         std::string_view shown = *epoch;
         if (shown.ends_with(" TT")) shown.remove_suffix(3);
-        else if (shown.ends_with('Z')) shown.remove_suffix(1);
         request.epoch_text = std::string(shown) + " TT";
     }
+    check_ephemeris_span(request.options.forces, request.duration, options.value("epoch"),
+                         *options.value("duration"), "--duration", true);
     if (const auto threads = options.value("threads")) {
         request.options.threads = positive_integer(*threads, "threads");
         // TBB crashes when asked for ~1e5 threads; no machine we target has a
@@ -129,6 +132,13 @@ propagate_request parse_request(const parsed_options& options) {
             throw usage_error("--gravity-gradient \"" + *gg + "\": expected on or off");
     }
     check_output_path(request.output, "output");
+    // The result replaces its target atomically, so writing over the input
+    // would lose it (the run cannot be repeated) with no warning.
+    std::error_code ec;
+    if (std::filesystem::equivalent(request.input, request.output, ec)) {
+        throw usage_error("--output '" + request.output.string() + "': is the input file (--input '" +
+                          request.input.string() + "'); give another path, the input would be replaced");
+    }
     return request;
 }
 

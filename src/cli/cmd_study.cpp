@@ -10,6 +10,7 @@
 
 #include "cli/cli_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/ephemeris_span.hpp"
 #include "cli/options.hpp"
 #include "cli/values.hpp"
 #include "study/study_claims.hpp"
@@ -71,6 +72,8 @@ study::study_settings parse_settings(const parsed_options& options) {
     if (const auto v = options.value("days")) s.duration = positive_number(*v, "days") * 86400.0;
     if (const auto v = options.value("epoch")) set_epoch_iso(s.forces, *v);
     if (const auto v = options.value("threads")) s.threads = positive_integer(*v, "threads");
+    check_ephemeris_span(s.forces, s.duration, options.value("epoch"),
+                         options.value("days").value_or("10 (the default)"), "--days", false);
     // The library's messages name the setting; the CLI adds which option it came from.
     try {
         study::validate(s);

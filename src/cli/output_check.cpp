@@ -11,6 +11,7 @@ namespace swarmprop::cli {
 
 void check_output_path(const std::filesystem::path& path, std::string_view option) {
     const std::string where = "--" + std::string(option) + " '" + path.string() + "': ";
+    if (path.empty()) throw usage_error("--" + std::string(option) + " '': the path is empty");
     std::error_code ec;
     if (path.filename().empty() || std::filesystem::is_directory(path, ec)) {
         throw usage_error(where + "is a directory, not a file");

@@ -28,6 +28,14 @@ bool csv_record_reader::next(csv_record& record) {
         m_pos = end == std::string_view::npos ? m_text.size() : end + 1;
         ++m_line;
         if (line.ends_with('\r')) line.remove_suffix(1);
+        // A carriage return left inside a line is almost always a file with
+        // CR-only line endings (classic Mac OS, some exports), which would
+        // otherwise read as one enormous header row.
+        if (line.find('\r') != std::string_view::npos) {
+            throw input_error(m_source + ":" + std::to_string(m_line) +
+                              ": a carriage return (CR) inside the line: the file seems to have CR-only line "
+                              "endings; save it with LF or CRLF line endings");
+        }
         if (is_blank_line(line)) continue;
         record.line = m_line;
         split_line(line, record);

@@ -13,7 +13,7 @@ struct csv_record {
     std::vector<std::string> fields;  // unquoted; unquoted fields are also trimmed
 };
 
-// One record per line (LF or CRLF). Quoted fields ("a,b", doubled "" for a
+// One record per line (LF or CRLF; a CR anywhere else is an error). Quoted fields ("a,b", doubled "" for a
 // quote) are decoded; a quote left open at the end of a line is an error, since
 // our files never need multi-line fields and an open quote is far more often a
 // typo that would otherwise swallow the rest of the file.
@@ -23,7 +23,8 @@ public:
     csv_record_reader(std::string_view text, std::string_view source_name);
 
     // Fills `record` with the next record that is not a blank line; false at
-    // the end of the text. Throws input_error for a malformed quoted field.
+    // the end of the text. Throws input_error for a malformed quoted field or
+    // a carriage return inside a line.
     bool next(csv_record& record);
 
 private:

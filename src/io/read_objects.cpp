@@ -15,6 +15,7 @@
 
 #include "attitude_checks.hpp"
 #include "io/csv_records.hpp"
+#include "io/message_text.hpp"
 #include "io/object_columns.hpp"
 #include "io/strict_number.hpp"
 #include "swarmprop/constants.hpp"
@@ -33,14 +34,8 @@ constexpr std::size_t attitude_count = attitude_component_count;
 // qw .. I3 come together or not at all; tx, ty, tz, damping are optional with them.
 constexpr std::size_t attitude_required = static_cast<std::size_t>(attitude_component::I3) + 1;
 
-// Long garbage (a binary file read by mistake) should not flood the terminal.
-std::string shown(std::string_view text) {
-    constexpr std::size_t limit = 60;
-    std::string out = "\"";
-    out += text.substr(0, limit);
-    if (text.size() <= limit) return out + "\"";
-    return out + "...\" (" + std::to_string(text.size()) + " characters)";
-}
+using detail::printable;
+using detail::shown;
 
 std::string required_column_list() {
     std::string list(detail::id_column_name);
@@ -94,7 +89,7 @@ private:
             if (!name.empty()) {
                 const auto [it, inserted] = seen.emplace(name, i);
                 if (!inserted) {
-                    fail(header.line, "column '" + name + "' appears twice (columns " +
+                    fail(header.line, "column '" + printable(name) + "' appears twice (columns " +
                                           std::to_string(it->second + 1) + " and " + std::to_string(i + 1) + ")");
                 }
             }
@@ -176,7 +171,7 @@ private:
         if (id.empty()) fail(row.line, "column 'id': the id is empty");
         const auto [first, inserted] = m_first_line.emplace(id, row.line);
         if (!inserted) {
-            fail(row.line, "duplicate id '" + id + "' (first used on line " + std::to_string(first->second) + ")");
+            fail(row.line, "duplicate id '" + printable(id) + "' (first used on line " + std::to_string(first->second) + ")");
         }
         std::array<double, numeric_count> values{};
         for (std::size_t c = 0; c < numeric_count; ++c) {
@@ -211,7 +206,7 @@ private:
             char numbers[96];
             std::snprintf(numbers, sizeof numbers, "|r| = %.3f km < %.3f km", radius / 1000.0,
                           constants::earth_mean_radius / 1000.0);
-            fail(line, "object '" + id + "' is inside the Earth: " + numbers);
+            fail(line, "object '" + printable(id) + "' is inside the Earth: " + numbers);
         }
     }
 
@@ -234,7 +229,7 @@ private:
             return;
         }
         if (empty) {
-            fail(row.line, "object '" + id + "': column '" + std::string(attitude_column_names[*empty]) +
+            fail(row.line, "object '" + printable(id) + "': column '" + std::string(attitude_column_names[*empty]) +
                                "' is empty while '" + std::string(attitude_column_names[*filled]) +
                                "' is set (leave every attitude field empty for an object without attitude)");
         }
@@ -244,7 +239,7 @@ private:
             v[c] = detail::trim_blanks(text).empty() ? 0.0 : parse_field(row, *m_layout.attitude[c], attitude_column_names[c]);
         }
         if (const auto issue = detail::check_attitude(v)) {
-            fail(row.line, "object '" + id + "': column '" + issue->column + "': " + issue->message);
+            fail(row.line, "object '" + printable(id) + "': column '" + issue->column + "': " + issue->message);
         }
         const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
         for (int c = 0; c < 4; ++c) v[c] /= norm;
@@ -300,7 +295,17 @@ object_table read_objects_csv(const std::filesystem::path& path) {
         const int error = errno;
         throw input_error("cannot open '" + path.string() + "': " + std::generic_category().message(error));
     }
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string text;
+    try {
+        errno = 0;
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    } catch (const std::ios_base::failure&) {
+        // (libstdc++'s file buffer throws on a read error such as EIO
+        // instead of setting badbit.)
+        const int error = errno;
+        throw input_error("reading '" + path.string() + "' failed" +
+                          (error ? ": " + std::generic_category().message(error) : std::string()));
+    }
     if (in.bad()) throw input_error("reading '" + path.string() + "' failed");
     return parse_objects_csv(text, path.string());
 }
