@@ -418,6 +418,18 @@ TEST_CASE("cli: the summary and objects that fail during the run", "[cli]") {
     CHECK(rows[2].ends_with(",impact"));
 }
 
+TEST_CASE("cli: the summary escapes control bytes of the file's names", "[cli]") {
+    // An ESC sequence in a column name must not reach the terminal as such.
+    const fs::path dir = scratch_dir("summary_escapes");
+    write_text(dir / "in.csv", "id,x,y,z,vx,vy,vz,note\x1b[2K\nsat-1,7000000,0,0,0,7546,0,1\n");
+    const run_result r = run_cli(dir, {"propagate", "--input", "in.csv", "--output", "out.csv", "--method", "rk4",
+                                       "--step", "10", "--duration", "60", "--bodies", "earth"});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(summary_value(r.out, "ignored columns") == "'note\\x1b[2K'");
+    CHECK(r.out.find('\x1b') == std::string::npos);
+}
+
 TEST_CASE("cli: methods and isas", "[cli]") {
     const fs::path dir = scratch_dir("listings");
     const run_result methods = run_cli(dir, {"methods"});

@@ -304,7 +304,7 @@ TEST_CASE("csv: structural errors", "[io]") {
     }
     SECTION("CR-only line endings") {
         CHECK(parse_error("id,x,y,z,vx,vy,vz\rsat,7000000,0,0,0,7546,0\r") ==
-              "objects.csv:1: a carriage return (CR) inside the line: the file seems to have CR-only line endings; "
+              "objects.csv:1: a carriage return (CR) inside the line; if the file has CR-only line endings, "
               "save it with LF or CRLF line endings");
         CHECK_THAT(parse_error(header + "sat,7000000,0,0,0,7546,0\r\rb,7000000,0,0,0,7546,0\n"),
                    Contains("objects.csv:2: a carriage return (CR)"));
@@ -322,11 +322,17 @@ TEST_CASE("csv: files that cannot be read", "[io]") {
     const fs::path missing = dir / "missing.csv";
     CHECK_THAT(error_of([&] { (void)read_objects_csv(missing); }), Contains(missing.string()));
     CHECK_THAT(error_of([&] { (void)read_objects_csv(dir); }), Contains("is a directory"));
-    // A read error (here EIO: /proc/self/mem is not mapped at offset 0) names
-    // the file, as input_error, not the stream library's exception.
-    if (fs::exists("/proc/self/mem")) {
+    // A file that opens but fails to read names the file as input_error (not
+    // the stream library's exception). /proc/self/mem gives EIO at offset 0
+    // on Linux; where a sandboxed /proc behaves otherwise (as a plain stream
+    // sees it), there is nothing to check.
+    std::ifstream probe("/proc/self/mem", std::ios::binary);
+    char byte = 0;
+    if (probe && !probe.read(&byte, 1) && probe.bad()) {
         CHECK_THAT(error_of([&] { (void)read_objects_csv("/proc/self/mem"); }),
                    Contains("reading '/proc/self/mem' failed"));
+    } else {
+        WARN("/proc/self/mem reads without an error here: the read-error message is not exercised");
     }
     // Messages from a real file carry its path as given.
     const fs::path file = dir / "objects.csv";

@@ -35,7 +35,7 @@ SWARMPROP_API std::string bodies_name(const force_model& model);
 
 // Parses an ISO-8601 TT epoch "YYYY-MM-DD", "YYYY-MM-DDTHH:MM[:SS[.fff]]" (an
 // optional trailing " TT" is accepted; a trailing "Z", ISO 8601's mark of UTC,
-// is refused rather than read as TT, which would put the epoch ~69 s off) and
+// is refused rather than read as TT, which would put the epoch 64-69 s off) and
 // stores it in model.epoch_jd_tt1/2 as ERFA's eraDtf2d splits it (JD of 0h,
 // fraction of the day). Throws input_error naming the text and the field,
 // e.g. `--epoch "2024-13-01": month 13 out of range 1..12`; the model is left

@@ -2,7 +2,8 @@
 //
 // Input: a header row, then one row per object. Columns are found by name, so
 // their order does not matter and unknown columns are ignored (a file may carry
-// columns a later version understands, and our own output's `status` column).
+// columns a later version understands, and our own output's `stabilised_steps`
+// and `status` columns).
 //   required: id, x, y, z (m), vx, vy, vz (m/s)
 //   optional: ax0, ay0, az0 (m/s^2, the constant extra acceleration; default 0)
 //   optional attitude (SPEC section 5), all or none of
@@ -26,8 +27,8 @@
 // as \x00), e.g.
 //   objects.csv:17: column 'vx': "1.2.3" is not a number
 //
-// Output: header `id,x,y,z,vx,vy,vz[,attitude][,extra...],status` (the CLI's
-// one extra column is stabilised_steps), one row per object in
+// Output: header `id,x,y,z,vx,vy,vz[,attitude][,extra...],stabilised_steps,status`,
+// one row per object in
 // lane order, numbers with 17 significant digits so that reading the file back
 // gives bit-identical doubles. [attitude] is all 14 attitude columns
 // (qw .. damping) when the state has attitude arrays, with empty fields for
@@ -60,7 +61,7 @@ struct object_table {
 };
 
 // Reads and validates a file. Throws input_error (see above), also when the
-// file cannot be opened.
+// file cannot be opened or read.
 SWARMPROP_API object_table read_objects_csv(const std::filesystem::path& path);
 
 // The same for text already in memory; `source_name` takes the place of the

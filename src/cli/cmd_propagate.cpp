@@ -16,6 +16,7 @@
 #include "cli/options.hpp"
 #include "cli/output_check.hpp"
 #include "cli/values.hpp"
+#include "io/message_text.hpp"
 #include "swarmprop/force_model.hpp"
 #include "swarmprop/io.hpp"
 #include "swarmprop/isa.hpp"
@@ -166,7 +167,8 @@ void print_summary(const propagate_request& request, const object_table& table, 
     summary_line("input", request.input.string());
     if (!table.ignored_columns.empty()) {
         std::string names;
-        for (const std::string& n : table.ignored_columns) names += (names.empty() ? "'" : ", '") + n + "'";
+        for (const std::string& n : table.ignored_columns)
+            names += (names.empty() ? "'" : ", '") + detail::printable(n) + "'";
         summary_line("ignored columns", names);
     }
     summary_line("objects", std::to_string(table.ids.size()));
@@ -209,7 +211,7 @@ void print_summary(const propagate_request& request, const object_table& table, 
         const lane_status s = table.state.status(i);
         if (s == lane_status::ok) continue;
         if (++failed <= max_examples) {
-            examples += "  " + table.ids[i] + " (input line " + std::to_string(table.source_lines[i]) + "): " +
+            examples += "  " + detail::printable(table.ids[i]) + " (input line " + std::to_string(table.source_lines[i]) + "): " +
                         lane_status_name(s) + "\n";
         }
     }

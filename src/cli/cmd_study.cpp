@@ -52,6 +52,13 @@ std::vector<std::string> split_list(const std::string& text) {
     }
 }
 
+// The default duration as --days would give it, for messages.
+std::string default_days_text() {
+    char text[48];
+    std::snprintf(text, sizeof text, "%g (the default)", study::study_settings{}.duration / 86400.0);
+    return text;
+}
+
 study::study_settings parse_settings(const parsed_options& options) {
     study::study_settings s;
     if (const auto v = options.value("methods")) {
@@ -73,7 +80,7 @@ study::study_settings parse_settings(const parsed_options& options) {
     if (const auto v = options.value("epoch")) set_epoch_iso(s.forces, *v);
     if (const auto v = options.value("threads")) s.threads = positive_integer(*v, "threads");
     check_ephemeris_span(s.forces, s.duration, options.value("epoch"),
-                         options.value("days").value_or("10 (the default)"), "--days", false);
+                         options.value("days").value_or(default_days_text()), "--days", false);
     // The library's messages name the setting; the CLI adds which option it came from.
     try {
         study::validate(s);

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -295,18 +294,24 @@ object_table read_objects_csv(const std::filesystem::path& path) {
         const int error = errno;
         throw input_error("cannot open '" + path.string() + "': " + std::generic_category().message(error));
     }
+    // Read with istream::read, which catches a read error of the file buffer
+    // (libstdc++'s throws one, e.g. on EIO) and sets badbit, on every
+    // standard library; errno then tells why (it may be 0 on other systems).
     std::string text;
-    try {
-        errno = 0;
-        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    } catch (const std::ios_base::failure&) {
-        // (libstdc++'s file buffer throws on a read error such as EIO
-        // instead of setting badbit.)
+    std::error_code size_ec;
+    const auto size = std::filesystem::file_size(path, size_ec);
+    if (!size_ec) text.reserve(std::size_t(size));
+    errno = 0;
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+        text.append(buffer, std::size_t(in.gcount()));
+        if (!in) break;
+    }
+    if (in.bad()) {
         const int error = errno;
         throw input_error("reading '" + path.string() + "' failed" +
-                          (error ? ": " + std::generic_category().message(error) : std::string()));
+                          (error != 0 ? ": " + std::generic_category().message(error) : std::string()));
     }
-    if (in.bad()) throw input_error("reading '" + path.string() + "' failed");
     return parse_objects_csv(text, path.string());
 }
 
