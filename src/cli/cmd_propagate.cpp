@@ -211,8 +211,8 @@ void print_summary(const propagate_request& request, const object_table& table, 
         const lane_status s = table.state.status(i);
         if (s == lane_status::ok) continue;
         if (++failed <= max_examples) {
-            examples += "  " + detail::printable(table.ids[i]) + " (input line " + std::to_string(table.source_lines[i]) + "): " +
-                        lane_status_name(s) + "\n";
+            examples += "  " + detail::printable(table.ids[i]) + " (input line " +
+                        std::to_string(table.source_lines[i]) + "): " + lane_status_name(s) + "\n";
         }
     }
     summary_line("failed objects", std::to_string(failed));

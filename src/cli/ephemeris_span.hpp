@@ -15,7 +15,8 @@ namespace swarmprop::cli {
 // epoch_text is empty) and span_option with span_text, unless the run from
 // the epoch over duration_s seconds is covered (ephemeris_covers). With
 // bodies_option the message adds that --bodies earth has no such limit.
-void check_ephemeris_span(const force_model& forces, double duration_s, const std::optional<std::string>& epoch_text,
-                          std::string_view span_text, std::string_view span_option, bool bodies_option);
+void check_ephemeris_span(const force_model& forces, double duration_s,
+                          const std::optional<std::string>& epoch_text, std::string_view span_text,
+                          std::string_view span_option, bool bodies_option);
 
 }  // namespace swarmprop::cli

@@ -32,9 +32,10 @@ bool csv_record_reader::next(csv_record& record) {
         // CR-only line endings (classic Mac OS, some exports), which would
         // otherwise read as one enormous header row.
         if (line.find('\r') != std::string_view::npos) {
-            throw input_error(m_source + ":" + std::to_string(m_line) +
-                              ": a carriage return (CR) inside the line; if the file has CR-only line endings, "
-                              "save it with LF or CRLF line endings");
+            throw input_error(
+                m_source + ":" + std::to_string(m_line) +
+                ": a carriage return (CR) inside the line; if the file has CR-only line endings, "
+                "save it with LF or CRLF line endings");
         }
         if (is_blank_line(line)) continue;
         record.line = m_line;

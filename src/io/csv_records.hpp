@@ -13,10 +13,11 @@ struct csv_record {
     std::vector<std::string> fields;  // unquoted; unquoted fields are also trimmed
 };
 
-// One record per line (LF or CRLF; a CR anywhere else is an error). Quoted fields ("a,b", doubled "" for a
-// quote) are decoded; a quote left open at the end of a line is an error, since
-// our files never need multi-line fields and an open quote is far more often a
-// typo that would otherwise swallow the rest of the file.
+// One record per line (LF or CRLF; a CR anywhere else is an error). Quoted
+// fields ("a,b", doubled "" for a quote) are decoded; a quote left open at the
+// end of a line is an error, since our files never need multi-line fields and
+// an open quote is far more often a typo that would otherwise swallow the rest
+// of the file.
 class csv_record_reader {
 public:
     // `source_name` only labels messages. A UTF-8 byte-order mark is skipped.

@@ -89,7 +89,8 @@ private:
                 const auto [it, inserted] = seen.emplace(name, i);
                 if (!inserted) {
                     fail(header.line, "column '" + printable(name) + "' appears twice (columns " +
-                                          std::to_string(it->second + 1) + " and " + std::to_string(i + 1) + ")");
+                                          std::to_string(it->second + 1) + " and " + std::to_string(i + 1) +
+                                          ")");
                 }
             }
             if (name == detail::id_column_name) {
@@ -170,7 +171,8 @@ private:
         if (id.empty()) fail(row.line, "column 'id': the id is empty");
         const auto [first, inserted] = m_first_line.emplace(id, row.line);
         if (!inserted) {
-            fail(row.line, "duplicate id '" + printable(id) + "' (first used on line " + std::to_string(first->second) + ")");
+            fail(row.line, "duplicate id '" + printable(id) + "' (first used on line " +
+                               std::to_string(first->second) + ")");
         }
         std::array<double, numeric_count> values{};
         for (std::size_t c = 0; c < numeric_count; ++c) {
@@ -228,8 +230,9 @@ private:
             return;
         }
         if (empty) {
-            fail(row.line, "object '" + printable(id) + "': column '" + std::string(attitude_column_names[*empty]) +
-                               "' is empty while '" + std::string(attitude_column_names[*filled]) +
+            fail(row.line, "object '" + printable(id) + "': column '" +
+                               std::string(attitude_column_names[*empty]) + "' is empty while '" +
+                               std::string(attitude_column_names[*filled]) +
                                "' is set (leave every attitude field empty for an object without attitude)");
         }
         for (std::size_t c = 0; c < attitude_count; ++c) {
@@ -238,7 +241,8 @@ private:
             v[c] = detail::trim_blanks(text).empty() ? 0.0 : parse_field(row, *m_layout.attitude[c], attitude_column_names[c]);
         }
         if (const auto issue = detail::check_attitude(v)) {
-            fail(row.line, "object '" + printable(id) + "': column '" + issue->column + "': " + issue->message);
+            fail(row.line,
+                 "object '" + printable(id) + "': column '" + issue->column + "': " + issue->message);
         }
         const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
         for (int c = 0; c < 4; ++c) v[c] /= norm;
