@@ -220,28 +220,44 @@ constexpr std::size_t tile_batches() {
 // stabilisation the lanes expected to be stabilised (the decision for the
 // block's first step) come first, so that a tile mixing LEO and GEO lanes
 // runs mostly batches of one mode (a batch of both modes computes both).
-// Which slot a lane gets changes none of its arithmetic.
-template <int NB, std::size_t N>
-inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size_t count,
-                             const step_block& block, std::size_t (&lane)[N]) noexcept {
+// Which slot a lane gets changes none of its arithmetic. The decision is made
+// W lanes at a time, as the steps make it: one lane at a time it took a scalar
+// square root and division per lane and block (with Moon and Sun, for lanes
+// the root-free bound does not clear, two more of each), 2-4% of a
+// stabilised two-body step (standalone probe, 2026-12-14).
+template <int NB, class V, std::size_t N>
+inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size_t count, const step_block& block,
+                             const kepler_mu& mu_constants, std::size_t (&lane)[N]) noexcept {
+    using L = lane_ops<V>;
+    constexpr std::size_t W = L::width;
     if (block.stabilise != stabilise_mode_code::automatic) {
         for (std::size_t l = 0; l < count; ++l) lane[l] = first + l;
         return;
     }
-    // A stable partition: expected-stabilised lanes first, each group in index order.
     bool expected[N];
-    std::size_t front = 0;
-    for (std::size_t l = 0; l < count; ++l) {
+    // The tile's lanes are contiguous and start at a multiple of W (kernel_api.hpp:
+    // the arrays are 64-byte aligned, begin a multiple of the batch width).
+    for (std::size_t l = 0; l < count; l += W) {
         const std::size_t i = first + l;
-        const vec3<double> r{la.x[i], la.y[i], la.z[i]}, v{la.vx[i], la.vy[i], la.vz[i]};
-        const vec3<double> a0{la.ax0[i], la.ay0[i], la.az0[i]};
-        vec3<double> other;
+        alignas(64) double ok[W];
+        for (std::size_t k = 0; k < W; ++k) ok[k] = la.status[i + k] == lane_status::ok ? 1.0 : 0.0;
+        const vec3<V> r{L::load(la.x + i), L::load(la.y + i), L::load(la.z + i)};
+        const vec3<V> v{L::load(la.vx + i), L::load(la.vy + i), L::load(la.vz + i)};
+        const vec3<V> a0{L::load(la.ax0 + i), L::load(la.ay0 + i), L::load(la.az0 + i)};
+        kepler_start<V> k;
+        set_kepler_start(k, r, v, mu_constants);
+        vec3<V> other;
         bool other_known;
-        expected[l] = stabilised_lanes<NB, double>(make_kepler_start(r, v, block.mu_central), a0,
-                                                   la.status[i] == lane_status::ok, block.h[0], block.stages[0],
-                                                   block, false, false, other, other_known);
-        if (expected[l]) lane[front++] = i;
+        const auto m = stabilised_lanes<NB>(k, a0, L::load(ok) != V(0.0), V(block.h[0]), block.stages[0], block,
+                                            false, false, other, other_known);
+        alignas(64) double e[W];
+        L::store(e, L::select(m, V(1.0), V(0.0)));
+        for (std::size_t j = 0; j < W; ++j) expected[l + j] = e[j] != 0.0;
     }
+    // A stable partition: expected-stabilised lanes first, each group in index order.
+    std::size_t front = 0;
+    for (std::size_t l = 0; l < count; ++l)
+        if (expected[l]) lane[front++] = first + l;
     for (std::size_t l = 0; l < count; ++l)
         if (!expected[l]) lane[front++] = first + l;
 }
@@ -372,7 +388,7 @@ template <method_id M, int NB, class V, bool Stabilise, class AttStep, bool Chec
     for (std::size_t i = begin; i < end; i += T * W) {
         // (A ternary, not std::min: no inline function shared with baseline code.)
         const std::size_t batches = (end - i) / W < T ? (end - i) / W : T;
-        order_tile_lanes<NB>(la, i, batches * W, block, lane);
+        order_tile_lanes<NB, V>(la, i, batches * W, block, mu_constants, lane);
         bool any = false;
         for (std::size_t t = 0; t < batches; ++t) {
             any = load_batch(la, lane + t * W, block, b[t]) || any;

@@ -70,13 +70,6 @@ inline void set_kepler_start(kepler_start<V>& k, const vec3<V>& r0, const vec3<V
     k.mu_over_4_pi_sq = m.mu * inv_two_pi * inv_two_pi;
 }
 
-template <class V>
-inline kepler_start<V> make_kepler_start(const vec3<V>& r0, const vec3<V>& v0, double mu) noexcept {
-    kepler_start<V> k;
-    set_kepler_start(k, r0, v0, kepler_mu(mu));
-    return k;
-}
-
 // (n / (2 pi))^2 for elliptic lanes, 0 otherwise: whole revolutions are
 // dropped (its root is only taken when some lane has one). Formed where it is
 // used: short arcs, the usual steps, never need it (chi_guess).
