@@ -226,8 +226,9 @@ constexpr std::size_t tile_batches() {
 // the root-free bound does not clear, two more of each), 2-4% of a
 // stabilised two-body step (standalone probe, 2026-12-14).
 template <int NB, class V, std::size_t N>
-inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size_t count, const step_block& block,
-                             const kepler_mu& mu_constants, std::size_t (&lane)[N]) noexcept {
+inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size_t count,
+                             const step_block& block, const kepler_mu& mu_constants,
+                             std::size_t (&lane)[N]) noexcept {
     using L = lane_ops<V>;
     constexpr std::size_t W = L::width;
     if (block.stabilise != stabilise_mode_code::automatic) {
@@ -248,8 +249,8 @@ inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size
         set_kepler_start(k, r, v, mu_constants);
         vec3<V> other;
         bool other_known;
-        const auto m = stabilised_lanes<NB>(k, a0, L::load(ok) != V(0.0), V(block.h[0]), block.stages[0], block,
-                                            false, false, other, other_known);
+        const auto m = stabilised_lanes<NB>(k, a0, L::load(ok) != V(0.0), V(block.h[0]), block.stages[0],
+                                            block, false, false, other, other_known);
         alignas(64) double e[W];
         L::store(e, L::select(m, V(1.0), V(0.0)));
         for (std::size_t j = 0; j < W; ++j) expected[l + j] = e[j] != 0.0;
