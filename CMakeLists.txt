@@ -20,23 +20,35 @@ include(cmake/swarmprop_kernels.cmake)
 # where they mean it, which is what makes the scalar and FMA paths bit-identical.
 set(SWARMPROP_FP_FLAGS -ffp-contract=off -fno-fast-math)
 
+option(SWARMPROP_SANITIZE "Sanitizers for every target, e.g. address,undefined (empty: none)" "")
+if(SWARMPROP_SANITIZE)
+  # Every TU and every link, kernels included: a sanitizer sees only what is instrumented.
+  add_compile_options(-fsanitize=${SWARMPROP_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SWARMPROP_SANITIZE})
+endif()
+
 file(GLOB SWARMPROP_LIBRARY_SOURCES CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp ${PROJECT_SOURCE_DIR}/src/study/*.cpp)
+     ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+list(REMOVE_ITEM SWARMPROP_LIBRARY_SOURCES ${PROJECT_SOURCE_DIR}/src/io/atomic_file.cpp)
+# The atomic file writer: used by the library's writers and by the study
+# (which is not part of the library), so compiled once and linked into both.
+add_library(swarmprop_atomic_file OBJECT ${PROJECT_SOURCE_DIR}/src/io/atomic_file.cpp)
 # Compiled once; linked into the shared library and into a static archive that
 # lets the tests reach internal (hidden) functions too.
 add_library(swarmprop_objects OBJECT ${SWARMPROP_LIBRARY_SOURCES})
-set_target_properties(swarmprop_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_compile_definitions(swarmprop_objects PRIVATE SWARMPROP_BUILDING)
-# Not an ISA flag: sqrt without errno (same results), so that the study's
-# per-step sampling loop vectorises.
-set_source_files_properties(src/study/osculating_statistics.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
-target_compile_options(swarmprop_objects PRIVATE ${SWARMPROP_FP_FLAGS} -Wall -Wextra)
-target_include_directories(swarmprop_objects PRIVATE
-  ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/kernels)
-target_link_libraries(swarmprop_objects PRIVATE Eigen3::Eigen TBB::tbb PkgConfig::SWARMPROP_ERFA)
+foreach(target swarmprop_objects swarmprop_atomic_file)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_compile_definitions(${target} PRIVATE SWARMPROP_BUILDING ${SWARMPROP_BUILT_ISA_DEFINITIONS})
+  target_compile_options(${target} PRIVATE ${SWARMPROP_FP_FLAGS} -Wall -Wextra)
+  target_include_directories(${target} PRIVATE
+    ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/kernels)
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen TBB::tbb PkgConfig::SWARMPROP_ERFA)
+endforeach()
+set(SWARMPROP_LIBRARY_OBJECTS
+  $<TARGET_OBJECTS:swarmprop_objects> $<TARGET_OBJECTS:swarmprop_atomic_file> ${SWARMPROP_KERNEL_OBJECTS})
 
-add_library(swarmprop $<TARGET_OBJECTS:swarmprop_objects> ${SWARMPROP_KERNEL_OBJECTS})
+add_library(swarmprop ${SWARMPROP_LIBRARY_OBJECTS})
 add_library(swarmprop::swarmprop ALIAS swarmprop)
 set_target_properties(swarmprop PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME swarmprop)
@@ -47,20 +59,33 @@ target_include_directories(swarmprop PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(swarmprop PUBLIC Eigen3::Eigen PRIVATE TBB::tbb PkgConfig::SWARMPROP_ERFA)
 
-# Not installed: the same objects for the tests.
-add_library(swarmprop_internal STATIC $<TARGET_OBJECTS:swarmprop_objects> ${SWARMPROP_KERNEL_OBJECTS})
+# The technote study (`swarmprop study`): an application of the public API,
+# part of the CLI, not of the installed library.
+file(GLOB SWARMPROP_STUDY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/study/*.cpp)
+add_library(swarmprop_study_objects OBJECT ${SWARMPROP_STUDY_SOURCES})
+# Not an ISA flag: sqrt without errno (same results), so that the study's
+# per-step sampling loop vectorises.
+set_source_files_properties(src/study/osculating_statistics.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+target_compile_options(swarmprop_study_objects PRIVATE ${SWARMPROP_FP_FLAGS} -Wall -Wextra)
+target_include_directories(swarmprop_study_objects PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swarmprop_study_objects PRIVATE Eigen3::Eigen TBB::tbb)
+
+# Not installed: the same objects (and the study) for the tests and benchmarks.
+add_library(swarmprop_internal STATIC ${SWARMPROP_LIBRARY_OBJECTS} $<TARGET_OBJECTS:swarmprop_study_objects>)
+target_compile_definitions(swarmprop_internal PUBLIC ${SWARMPROP_BUILT_ISA_DEFINITIONS})
 target_include_directories(swarmprop_internal PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/kernels)
 target_link_libraries(swarmprop_internal PUBLIC Eigen3::Eigen TBB::tbb PkgConfig::SWARMPROP_ERFA)
 
 # The command-line tool.
 file(GLOB SWARMPROP_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
-add_executable(swarmprop_cli ${SWARMPROP_CLI_SOURCES})
+add_executable(swarmprop_cli ${SWARMPROP_CLI_SOURCES}
+  $<TARGET_OBJECTS:swarmprop_study_objects> $<TARGET_OBJECTS:swarmprop_atomic_file>)
 set_target_properties(swarmprop_cli PROPERTIES OUTPUT_NAME swarmprop
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_options(swarmprop_cli PRIVATE ${SWARMPROP_FP_FLAGS} -Wall -Wextra)
 target_include_directories(swarmprop_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swarmprop_cli PRIVATE swarmprop)
+target_link_libraries(swarmprop_cli PRIVATE swarmprop TBB::tbb)
 if(BUILD_SHARED_LIBS)
   set_target_properties(swarmprop_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 endif()

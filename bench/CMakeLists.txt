@@ -1,7 +1,21 @@
 find_package(benchmark REQUIRED)
+
+# The gravity micro-kernel (gravity_limit.hpp), the benchmarks' hardware
+# limit: compiled per built ISA like the kernels, from a generated TU.
+set(swarmprop_gravity_limit_objects "")
+foreach(isa ${SWARMPROP_BUILT_ISAS})
+  set(SWARMPROP_KERNEL_ISA ${isa})
+  set(SWARMPROP_KERNEL_BATCH "${SWARMPROP_ISA_BATCH_${isa}}")
+  set(generated ${CMAKE_CURRENT_BINARY_DIR}/gravity_limit_${isa}.cpp)
+  configure_file(gravity_limit_isa.cpp.in ${generated} @ONLY)
+  swarmprop_add_isa_objects(swarmprop_gravity_limit_${isa} ${isa} ${generated})
+  target_include_directories(swarmprop_gravity_limit_${isa} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  list(APPEND swarmprop_gravity_limit_objects $<TARGET_OBJECTS:swarmprop_gravity_limit_${isa}>)
+endforeach()
 # Shared by the suites and the study programs: the benchmark population and the
 # scalar-loop baseline.
-add_library(swarmprop_bench_support STATIC population.cpp scalar_loop.cpp)
+add_library(swarmprop_bench_support STATIC population.cpp scalar_loop.cpp gravity_limit_dispatch.cpp
+  ${swarmprop_gravity_limit_objects})
 target_compile_options(swarmprop_bench_support PRIVATE -ffp-contract=off -Wall -Wextra)
 target_include_directories(swarmprop_bench_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmprop_bench_support PUBLIC swarmprop_internal)

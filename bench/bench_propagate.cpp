@@ -5,20 +5,21 @@
 //   scalar_loop/...   the baseline: one vessel at a time, array of structures,
 //                     plain doubles (bench/scalar_loop.hpp)
 //   gravity_limit/... the yardstick: bare point-mass accelerations, SoA, in L1
-//                     (kernels/gravity_limit.hpp): evaluations per second that
+//                     (bench/gravity_limit.hpp): evaluations per second that
 //                     IEEE sqrt and div allow here
 //
 // --cases=fast (default; a few minutes), table1 (what scripts/table1.py needs
 // for README's modern Table 1) or full (the whole matrix: 16 methods x 6 sizes x
 // 2 threads x every ISA x 2 force models, 1,744 cases; an estimated 20-30
-// min with --benchmark_min_time=0.2, not yet timed end to end). --benchmark_filter narrows any set further; the
-// names are key:value paths, e.g.
+// min with --benchmark_min_time=0.2, not yet timed end to end). --benchmark_filter narrows any set further;
+// the names are key:value paths, e.g.
 //   propagate/method:rk4/isa:avx512/bodies:earth/population:cowell/attitude:off/objects:65536/threads:1
 //
 // Every iteration is one propagate() call of `steps` steps of 10 s (counter
 // steps_per_call), sized to ~0.1 s of work at one thread (at most one day,
 // 8,640 steps; at least a 64-step block, see steps_per_call), so a call pays
-// the wake-up of TBB's workers once, as a real run does. States are reset to the start population before they pass one day.
+// the wake-up of TBB's workers once, as a real run does. States are reset to the start population before they
+// pass one day.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -30,6 +31,7 @@
 #include <vector>
 
 #include "body_ephemeris.hpp"
+#include "gravity_limit_api.hpp"
 #include "kernel_dispatch.hpp"
 #include "population.hpp"
 #include "scalar_loop.hpp"
@@ -202,7 +204,7 @@ void run_gravity_limit(benchmark::State& bs, isa which, int bodies) {
         bs.SkipWithError("ISA not supported here");
         return;
     }
-    const kernels::gravity_limit_table& table = detail::gravity_limit_for(which);
+    const kernels::gravity_limit_table& table = bench::gravity_limit_for(which);
     constexpr std::size_t lanes = 512;  // 6 arrays x 4 KiB: in L1
     constexpr std::size_t repeats = 256;
     swarm_state arrays = bench::circular_population(lanes);  // x, y, z in; ax0.. as the sums

@@ -7,7 +7,7 @@
 //
 // Per step ("frame") the third-body positions at the stage times are computed
 // once for all vessels; then every vessel makes its step. Only the
-// coefficient data (src/schemes/) is shared with the library.
+// coefficient data (kernels/schemes/) is shared with the library.
 #pragma once
 
 #include <cstddef>

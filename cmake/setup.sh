@@ -2,11 +2,22 @@
 # The README's two commands:
 #   bash cmake/setup.sh run    install missing Debian packages, build (Release),
 #                              propagate the shipped default scenario
-#   bash cmake/setup.sh test   install missing Debian packages, build, run all tests
+#   bash cmake/setup.sh test   install missing Debian packages, build, run all
+#                              tests; then the same suite built with
+#                              AddressSanitizer + UndefinedBehaviorSanitizer
+#                              (the scalar kernels: one template serves every
+#                              ISA, and the scalar ones build fastest and give
+#                              the same bits as AVX2 and AVX-512)
 set -euo pipefail
 mode=${1:-run}
+case "$mode" in
+  run|test) ;;
+  *) echo "usage: bash cmake/setup.sh run|test" >&2; exit 2 ;;
+esac
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${SWARMPROP_BUILD_DIR:-$root/build}
+sanitize_build=${SWARMPROP_SANITIZE_BUILD_DIR:-$root/build-sanitize}
+jobs=$(nproc)
 
 # python3-matplotlib: scripts/plot_technote_study.py (the technote study's plots).
 packages=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libxsimd-dev liberfa-dev
@@ -24,10 +35,20 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$build" -j"$(nproc)"
+cmake --build "$build" -j"$jobs"
 
-case "$mode" in
-  run) cmake --build "$build" --target run_default ;;
-  test) ctest --test-dir "$build" --output-on-failure -j"$(nproc)" ;;
-  *) echo "usage: bash cmake/setup.sh run|test" >&2; exit 2 ;;
-esac
+if [ "$mode" = run ]; then
+  cmake --build "$build" --target run_default
+  exit 0
+fi
+
+ctest --test-dir "$build" --output-on-failure -j"$jobs"
+
+echo "setup: the test suite again under AddressSanitizer and UndefinedBehaviorSanitizer ($sanitize_build)"
+cmake -S "$root" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=Release -DSWARMPROP_SANITIZE=address,undefined \
+      -DSWARMPROP_ISAS=scalar -DSWARMPROP_BUILD_BENCH=OFF
+cmake --build "$sanitize_build" -j"$jobs"
+# detect_leaks: every allocation must be freed; halt_on_error: the first report fails the test.
+ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
+UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  ctest --test-dir "$sanitize_build" --output-on-failure -j"$jobs"

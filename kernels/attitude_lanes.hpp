@@ -31,7 +31,7 @@ inline typename lane_ops<V>::mask attitude_finite(const quat<V>& q, const vec3<V
     return finite_probe(sum) == V(0.0);
 }
 
-// Loads the lanes lane[0..W) (the tile's lane order, block_runner.hpp).
+// Loads the lanes lane[0..W) (the tile's lane order, tile_runner.hpp).
 // Returns the lanes whose attitude data is all finite (true for lanes without
 // attitude); `a.has` says which lanes have attitude at all.
 template <class V>

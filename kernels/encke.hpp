@@ -122,11 +122,16 @@ constexpr quintic_hermite_weights quintic_hermite(double s) {
 // alone; an interior time whose stages all are so skips mu/rho^3 and 1/rho^2
 // (a root and a division: the midpoint of RK2b, RK3 and SY2, the second
 // stage time of RK5-RK8, the first kick of SY4-SY8).
+// Out of line: one copy per method and tile size, where inlined there was one
+// in each of the six stabilising kernels of a method (third-body counts x
+// attitude), a sixth of their compile time; a call per tile and step, whose
+// loops over the batches take hundreds of cycles, costs nothing measurable.
 template <std::size_t E, const std::array<double, E>& C, const std::array<bool, E>& AtRest, class V,
           std::size_t T>
-inline void make_encke_references(const kepler_start<V> (&k)[T], const typename lane_ops<V>::mask (&active)[T],
-                                  const bool (&any)[T], const bool (&end_only)[T], std::size_t batches,
-                                  const V& h, double mu, encke_reference<V, E> (&ref)[T]) noexcept {
+[[gnu::noinline]] SWARMPROP_KERNEL_FLATTEN void make_encke_references(
+    const kepler_start<V> (&k)[T], const typename lane_ops<V>::mask (&active)[T], const bool (&any)[T],
+    const bool (&end_only)[T], std::size_t batches, const V& h, double mu,
+    encke_reference<V, E> (&ref)[T]) noexcept {
     using L = lane_ops<V>;
     constexpr auto first = first_same_time(C);
     // Whether some stage at the time of index j needs the central term there.
@@ -396,18 +401,27 @@ inline typename lane_ops<V>::mask clearly_dominant(const kepler_start<V>& k, con
     return m;
 }
 
+// What the caller of stabilised_lanes knows and wants.
+struct mode_decision_options {
+    // The batch feels nothing but the central body (two-body kernel, a0 = 0),
+    // which then dominates trivially (other = 0 passes the test).
+    bool central_only;
+    // The caller takes the other accelerations at the step start (`other`)
+    // when they are formed; otherwise a lane the bound of clearly_dominant
+    // clears needs no exact test.
+    bool exact_wanted;
+};
+
 // other_known: whether `other` was set to the other accelerations at the
 // step start (not needed, so not formed, when no lane passes the threshold or
-// the mode is not automatic, or - exact_wanted false: the caller does not take
-// them - when the bound of clearly_dominant clears every lane that passes it).
-// central_only: the batch feels nothing but the central body (two-body
-// kernel, a0 = 0), which then dominates trivially (other = 0 passes the test).
+// the mode is not automatic, or - exact_wanted false - when the bound of
+// clearly_dominant clears every lane that passes it).
 template <int NB, class V>
 inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, const vec3<V>& a0,
-                                                    const typename lane_ops<V>::mask& alive, const V& h,
-                                                    const stage_bodies& first_stage, const step_block& block,
-                                                    bool central_only, bool exact_wanted, vec3<V>& other,
-                                                    bool& other_known) noexcept {
+                                                   const typename lane_ops<V>::mask& alive, const V& h,
+                                                   const stage_bodies& first_stage, const step_block& block,
+                                                   const mode_decision_options& options, vec3<V>& other,
+                                                   bool& other_known) noexcept {
     using L = lane_ops<V>;
     other_known = false;
     if (block.stabilise == stabilise_mode_code::off) return alive && (h != h);  // none
@@ -421,8 +435,8 @@ inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, con
     const V n_sq = L::select(alpha > V(0.0), mean_motion_sq, L::max(mean_motion_sq, local_rate_sq));
     const double limit = block.stabilise_threshold * 2.0 * 3.14159265358979323846;
     auto m = alive && ((h * h) * n_sq > V(limit * limit));
-    if (!central_only && L::any(m)) {
-        if (!exact_wanted && L::all(clearly_dominant<NB>(k, a0, first_stage, mu) || !m)) return m;
+    if (!options.central_only && L::any(m)) {
+        if (!options.exact_wanted && L::all(clearly_dominant<NB>(k, a0, first_stage, mu) || !m)) return m;
         other = perturbing_acceleration<NB>(k.r0(), a0, first_stage);
         other_known = true;
         // |other| <= 0.1 mu / r^2, squared: |other|^2 <= 0.01 mu^2 / r^4.

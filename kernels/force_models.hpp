@@ -23,7 +23,7 @@ struct cowell_force {
     V last_r5{};
     // |r|^2 at the last evaluation: for a step whose first one is at r
     // itself, the deferred impact check's |r1|^2 of the step before
-    // (block_runner.hpp).
+    // (tile_runner.hpp).
     V last_r2{};
 
     template <std::size_t J>

@@ -137,7 +137,7 @@ inline constexpr double kepler_last_update = 1e-7;
 
 // One lane-vector's root search in progress. Split into begin / iterate /
 // finish so that a tile can interleave its batches' iterations (their
-// dependency chains are independent, like the stages in block_runner.hpp).
+// dependency chains are independent, like the stages in tile_runner.hpp).
 template <class V>
 struct kepler_search {
     V dt;            // with whole revolutions dropped

@@ -77,7 +77,8 @@ struct kernel_table {
     block_kernel run_attitude[method_count][max_third_bodies + 1];
 };
 
-// One per ISA, defined in kernels/isa_<name>.cpp.
+// One per ISA whose kernels are built, defined in the TU generated from
+// kernels/isa_table.cpp.in (cmake/swarmprop_kernels.cmake).
 const kernel_table& kernel_table_scalar() noexcept;
 const kernel_table& kernel_table_sse2() noexcept;
 const kernel_table& kernel_table_avx2() noexcept;

@@ -6,7 +6,7 @@
 // multiply-add on the scalar path (std::fma), AVX2+FMA and AVX-512, so those
 // three give identical bits; SSE2 has no FMA instruction and rounds twice.
 //
-// Included only by kernels/isa_*.cpp, inside that ISA's namespace
+// Included only by the kernel TUs (cmake/swarmprop_kernels.cmake), inside their ISA's namespace
 // SWARMPROP_KERNEL_NS, so that inline functions compiled with different ISA
 // flags never merge at link time (one-definition rule).
 #pragma once
@@ -17,6 +17,18 @@
 #include <xsimd/xsimd.hpp>
 
 #include "kernel_api.hpp"
+
+// A kernel's common path is one function with everything inlined into it
+// (GCC's inlining limits would otherwise leave calls to the stages and the
+// force inside the loops). The build turns this off for the ISAs that serve
+// as references, not for speed (SWARMPROP_KERNEL_INLINE_ALL=0, see
+// cmake/swarmprop_kernels.cmake): compiling them so would cost most of the
+// build's time.
+#if !defined(SWARMPROP_KERNEL_INLINE_ALL) || SWARMPROP_KERNEL_INLINE_ALL
+#define SWARMPROP_KERNEL_FLATTEN [[gnu::flatten]]
+#else
+#define SWARMPROP_KERNEL_FLATTEN
+#endif
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 

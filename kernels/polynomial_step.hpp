@@ -2,7 +2,7 @@
 // polynomial a(t) through force evaluations and integrates it exactly; the
 // updates below are the technote's formulas with the h-powers multiplied out
 // (no division by h, so no rounding from h * (x / h)). Written as stages (see
-// block_runner.hpp).
+// tile_runner.hpp).
 #pragma once
 
 #include "lane_math.hpp"

@@ -2,7 +2,7 @@
 // y = (r, v), f = (v, A(t, r)), for any tableau known at compile time:
 //   k_j = h f(t + c_j h, y + sum_{i<j} a_ji k_i),  y_{n+1} = y_n + sum_j b_j k_j.
 //
-// Written as stages (see block_runner.hpp): stage<j> computes k_j from the
+// Written as stages (see tile_runner.hpp): stage<j> computes k_j from the
 // k_i already in the scratch, finish() forms y_{n+1}. force(stage_index<j>, r)
 // is the acceleration at stage j (see force_models.hpp).
 #pragma once

@@ -23,7 +23,30 @@ std::optional<isa> parse_isa(std::string_view name) noexcept {
     return std::nullopt;
 }
 
-bool isa_supported(isa which) noexcept {
+bool isa_built(isa which) noexcept {
+    switch (which) {
+        case isa::scalar:
+            return true;
+#ifdef SWARMPROP_BUILT_ISA_sse2
+        case isa::sse2:
+            return true;
+#endif
+#ifdef SWARMPROP_BUILT_ISA_avx2
+        case isa::avx2:
+            return true;
+#endif
+#ifdef SWARMPROP_BUILT_ISA_avx512
+        case isa::avx512:
+            return true;
+#endif
+        default:
+            return false;
+    }
+}
+
+namespace {
+
+bool cpu_runs(isa which) noexcept {
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_cpu_init();
     switch (which) {
@@ -43,6 +66,12 @@ bool isa_supported(isa which) noexcept {
 #endif
 }
 
+}  // namespace
+
+bool isa_supported(isa which) noexcept {
+    return isa_built(which) && cpu_runs(which);
+}
+
 std::vector<isa> supported_isas() {
     std::vector<isa> out;
     for (int i = 0; i < isa_count; ++i)
@@ -57,6 +86,9 @@ isa best_isa() noexcept {
 }
 
 void require_isa(isa which, std::string_view origin) {
+    if (!isa_built(which))
+        throw input_error(std::string(origin) + ": ISA '" + std::string(isa_name(which)) +
+                          "' is not built into this library (CMake option SWARMPROP_ISAS)");
     if (!isa_supported(which))
         throw input_error(std::string(origin) + ": ISA '" + std::string(isa_name(which)) +
                           "' is not supported by this CPU");

@@ -41,12 +41,6 @@ constexpr std::size_t chunk_stage_bytes = std::size_t(2) << 20;
 // lengths (8 bytes per step).
 constexpr std::size_t max_chunk_steps = 64 * 1024;
 
-// More threads than this is a mistake, not a machine (TBB's arena fails far above).
-constexpr unsigned max_threads = 4096;
-
-// Beyond 2^53 steps, t0 + k * step no longer resolves the steps.
-constexpr double max_steps = 9007199254740992.0;
-
 std::string number_text(double x) {
     std::ostringstream s;
     s.precision(17);

@@ -14,20 +14,27 @@ target_compile_definitions(swarmprop_tests PRIVATE
   SWARMPROP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SWARMPROP_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(swarmprop_tests swarmprop_cli)
-catch_discover_tests(swarmprop_tests PROPERTIES TIMEOUT 900)
+# Test cases tagged [slow] (each a second or more here) carry the ctest label
+# `slow`, so that `ctest -LE slow` skips them while developing; CI runs all.
+catch_discover_tests(swarmprop_tests TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 900)
+catch_discover_tests(swarmprop_tests TEST_SPEC "[slow]" PROPERTIES TIMEOUT 900 LABELS slow)
 
-# A separate project that finds the installed package (find_package(swarmprop)).
+# A separate project that finds the installed package (find_package(swarmprop));
+# a sanitized library needs a sanitized program to link it.
+set(swarmprop_consumer_flags "")
+if(SWARMPROP_SANITIZE)
+  set(swarmprop_consumer_flags "-fsanitize=${SWARMPROP_SANITIZE}")
+endif()
 add_test(NAME consumer_project
   COMMAND ${CMAKE_COMMAND}
     -DSWARMPROP_BINARY_DIR=${PROJECT_BINARY_DIR}
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    "-DCONSUMER_CXX_FLAGS=${swarmprop_consumer_flags}"
     -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
-set_tests_properties(consumer_project PROPERTIES TIMEOUT 600)
+set_tests_properties(consumer_project PROPERTIES TIMEOUT 600 LABELS slow)
 
 # The per-ISA kernel objects share no inline function with baseline code.
 add_test(NAME kernel_isolation
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_isolation.sh
-    $<TARGET_OBJECTS:swarmprop_kernels_scalar> $<TARGET_OBJECTS:swarmprop_kernels_sse2>
-    $<TARGET_OBJECTS:swarmprop_kernels_avx2> $<TARGET_OBJECTS:swarmprop_kernels_avx512>
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_isolation.sh ${SWARMPROP_KERNEL_OBJECTS}
   COMMAND_EXPAND_LISTS)

@@ -68,7 +68,7 @@ inline two_body_case two_body(const kepler_elements& el, method_id m) {
     return c;
 }
 
-// The per-step reference of the block-end check (kernels/block_runner.hpp):
+// The per-step reference of the block-end check (kernels/tile_runner.hpp, lane_checks):
 // `steps` steps of h from t = 0 taken by one propagate() call (blocks of
 // many steps) and by one step() call each (blocks of one step, where the
 // check at the block's end is the check after every step).

@@ -10,9 +10,9 @@
 // multiply-add (the library's AVX2/AVX-512 kernels fuse explicitly), and
 // Eigen's fixed-size 3-vector expressions are evaluated coefficient by
 // coefficient. Only the coefficient *data* is reused: the Butcher tableaux of
-// src/schemes/rk_tableaux.hpp and the Yoshida weights of src/schemes/yoshida.hpp
+// kernels/schemes/rk_tableaux.hpp and the Yoshida weights of kernels/schemes/yoshida.hpp
 // (the mapping from method to data is written out again below, so a wrong
-// entry in src/schemes/method_schemes.hpp would show up as a mismatch).
+// entry in kernels/schemes/method_schemes.hpp would show up as a mismatch).
 //
 // Differences from the kernels, on purpose:
 //  - RK: the textbook loop Y_j = y + sum_{i<j} a_ji k_i over all i < j (zero

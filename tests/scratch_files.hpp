@@ -9,12 +9,18 @@
 
 namespace swarmprop::test {
 
-// An empty directory build/<group>/<name>, created afresh.
+// An empty directory build/<group>/<name>, created afresh (never under /tmp:
+// parallel ctest runs of several build trees must not meet).
 inline std::filesystem::path fresh_scratch_dir(const std::string& group, const std::string& name) {
     const std::filesystem::path dir = std::filesystem::path(SWARMPROP_BINARY_DIR) / group / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
+}
+
+inline void write_file_bytes(const std::filesystem::path& p, const std::string& bytes) {
+    std::ofstream out(p, std::ios::binary);
+    out << bytes;
 }
 
 inline std::string file_bytes(const std::filesystem::path& p) {

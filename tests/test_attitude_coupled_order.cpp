@@ -45,7 +45,8 @@ int rotational_order(const method_info& m) { return m.id == method_id::q ? 3 : m
 
 }  // namespace
 
-TEST_CASE("every method advances the coupled orbit-attitude system with its order", "[attitude][convergence]") {
+TEST_CASE("every method advances the coupled orbit-attitude system with its order",
+          "[attitude][convergence][slow]") {
     const double duration = 0.83 * test::orbit_period(orbit.a);
     const run_result ref = coupled_run(method_id::rk8, duration, 1 << 13);
     REQUIRE(ref.ok);

@@ -245,7 +245,7 @@ swarm_state attitude_population_with(const std::vector<attitude_failure>& failin
 TEST_CASE("attitude lanes failing inside a block end as if checked after every step", "[attitude][status]") {
     // The attitude kernels, too, check a block's lanes once at its end (orbit
     // and q, omega) and replay a tile with a failed lane with the per-step
-    // check (kernels/block_runner.hpp); a call of one step is the per-step
+    // check (kernels/tile_runner.hpp, lane_checks); a call of one step is the per-step
     // reference. Lanes without attitude and frozen lanes in an attitude batch
     // compute on with stand-ins and must store what they had.
     using F = attitude_failure;

@@ -52,7 +52,7 @@ TEST_CASE("torque-free RK8 conserves kinetic energy and inertial angular momentu
 }
 
 TEST_CASE("every Runge-Kutta method reaches its nominal order in q and omega on an asymmetric top",
-          "[attitude][convergence]") {
+          "[attitude][convergence][slow]") {
     const rigid_body_state body = asymmetric_top();
     const double duration = 13.7;  // ~1.7 rotations: not a whole number of anything
     const rigid_body_state ref = torque_free_run(method_id::rk8, body, duration, 1 << 14);

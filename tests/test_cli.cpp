@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "population.hpp"
+#include "scratch_files.hpp"
 #include "swarmprop/constants.hpp"
 #include "swarmprop/io.hpp"
 #include "swarmprop/isa.hpp"
@@ -40,22 +41,13 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch_dir(const std::string& name) {
-    const fs::path dir = fs::path(SWARMPROP_BINARY_DIR) / "test_cli_tmp" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return test::fresh_scratch_dir("test_cli_tmp", name);
 }
-
 std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return test::file_bytes(path);
 }
-
 void write_text(const fs::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
+    test::write_file_bytes(path, text);
 }
 
 struct run_result {

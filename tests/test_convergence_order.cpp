@@ -41,7 +41,7 @@ double measured_order(method_id m) {
 
 }  // namespace
 
-TEST_CASE("every method converges with its nominal order on the two-body problem", "[convergence]") {
+TEST_CASE("every method converges with its nominal order on the two-body problem", "[convergence][slow]") {
     for (const method_info& m : method_registry()) {
         DYNAMIC_SECTION(m.name) {
             const double p = measured_order(m.id);

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "scratch_files.hpp"
 #include "swarmprop/constants.hpp"
 #include "swarmprop/errors.hpp"
 #include "swarmprop/io.hpp"
@@ -31,25 +32,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory per test case under the build tree (never /tmp: parallel
-// ctest runs of several build trees must not meet).
 fs::path scratch_dir(const std::string& name) {
-    const fs::path dir = fs::path(SWARMPROP_BINARY_DIR) / "test_csv_io_tmp" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return test::fresh_scratch_dir("test_csv_io_tmp", name);
 }
-
 void write_text(const fs::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
+    test::write_file_bytes(path, text);
 }
-
 std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return test::file_bytes(path);
 }
 
 // The message of the input_error `f` throws; fails the test if it throws none.

@@ -54,6 +54,7 @@
 
 #include "population.hpp"
 #include "reference_integrators.hpp"
+#include "scratch_files.hpp"
 #include "swarmprop/constants.hpp"
 #include "swarmprop/isa.hpp"
 #include "swarmprop/kepler.hpp"
@@ -221,10 +222,7 @@ int run_cli(const fs::path& dir, const std::vector<std::string>& args) {
 }
 
 std::string read_text(const fs::path& path) {
-    std::ifstream in(path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return test::file_bytes(path);
 }
 
 // A step suited to the method's order (the 1-day duration is a multiple of each).
@@ -248,10 +246,8 @@ std::string sci(double x) {
 }  // namespace
 
 TEST_CASE("the CLI agrees with an independent reference implementation for every method (two-body, 1 day)",
-          "[cli][reference]") {
-    const fs::path dir = fs::path(SWARMPROP_BINARY_DIR) / "test_independent_reference_tmp";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+          "[cli][reference][slow]") {
+    const fs::path dir = test::fresh_scratch_dir("test_independent_reference_tmp", "cli");
 
     const std::vector<named_object> objects = test_objects();
     REQUIRE(objects.size() == 12);

@@ -63,7 +63,7 @@ TEST_CASE("all supported ISAs agree with the scalar path", "[isa]") {
     }
 }
 
-TEST_CASE("an ISA the CPU lacks or an unknown name is a clear error", "[isa]") {
+TEST_CASE("an ISA the CPU lacks, one not built or an unknown name is a clear error", "[isa]") {
     CHECK_FALSE(parse_isa("avx1024").has_value());
     for (int i = 0; i < isa_count; ++i) {
         const isa which = static_cast<isa>(i);
@@ -71,6 +71,8 @@ TEST_CASE("an ISA the CPU lacks or an unknown name is a clear error", "[isa]") {
         opt.kernel_isa = which;
         if (isa_supported(which))
             CHECK_NOTHROW(propagator(opt));
+        else if (!isa_built(which))  // a build with SWARMPROP_ISAS set
+            CHECK_THROWS_WITH(propagator(opt), Catch::Contains("not built into this library"));
         else
             CHECK_THROWS_WITH(propagator(opt), Catch::Contains("not supported by this CPU"));
     }

@@ -140,7 +140,7 @@ swarm_state population_with(const std::vector<failure>& failing) {
 TEST_CASE("lanes failing inside a block end as if checked after every step", "[status]") {
     // Without attitude the kernels check a block's lanes once, at its end, and
     // run a tile with a failed lane through the block again with the per-step
-    // check (kernels/block_runner.hpp). A call of one step is a block of one
+    // check (kernels/tile_runner.hpp, lane_checks). A call of one step is a block of one
     // step, so stepping by hand is the per-step reference. Each way of failing
     // is tried alone (so that it alone must trigger the replay) and all together.
     const std::vector<std::vector<failure>> cases = {{failure::falls_in},

@@ -16,13 +16,83 @@ namespace {
 std::atomic<std::size_t> new_calls{0};
 }  // namespace
 
-void* operator new(std::size_t n) {
+// Every replaceable form, so that each allocation is counted and all of them
+// pair malloc with free: replacing only some lets a library's nothrow or
+// array new come from the runtime's allocator and reach our free (which
+// AddressSanitizer reports as an alloc-dealloc mismatch).
+namespace {
+void* counted_malloc(std::size_t n) noexcept {
     new_calls.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+    return std::malloc(n == 0 ? 1 : n);
+}
+void* counted_aligned(std::size_t n, std::align_val_t alignment) noexcept {
+    new_calls.fetch_add(1, std::memory_order_relaxed);
+    const std::size_t a = static_cast<std::size_t>(alignment);
+    // aligned_alloc wants a size that is a multiple of the alignment.
+    return std::aligned_alloc(a, (n == 0 ? a : (n + a - 1) / a * a));
+}
+}  // namespace
+
+void* operator new(std::size_t n) {
+    if (void* p = counted_malloc(n)) return p;
     throw std::bad_alloc();
 }
+void* operator new[](std::size_t n) {
+    if (void* p = counted_malloc(n)) return p;
+    throw std::bad_alloc();
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+    return counted_malloc(n);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+    return counted_malloc(n);
+}
+void* operator new(std::size_t n, std::align_val_t a) {
+    if (void* p = counted_aligned(n, a)) return p;
+    throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+    if (void* p = counted_aligned(n, a)) return p;
+    throw std::bad_alloc();
+}
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+    return counted_aligned(n, a);
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+    return counted_aligned(n, a);
+}
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept {
+    std::free(p);
+}
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+    std::free(p);
+}
 
 using namespace swarmprop;
 
@@ -37,7 +107,7 @@ std::size_t allocations_of(const propagator& prop, swarm_state& s, double t0, st
 
 }  // namespace
 
-TEST_CASE("propagate allocates nothing per step", "[memory]") {
+TEST_CASE("propagate allocates nothing per step", "[memory][slow]") {
     for (const bool third_bodies : {false, true}) {
         for (const method_id m : {method_id::rk4, method_id::rk8, method_id::sy8}) {
             INFO("method " << method(m).name << ", third bodies " << third_bodies);

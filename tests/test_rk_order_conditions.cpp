@@ -1,4 +1,4 @@
-// Algebraic checks of the Runge-Kutta tableaux in src/schemes/rk_tableaux.hpp:
+// Algebraic checks of the Runge-Kutta tableaux in kernels/schemes/rk_tableaux.hpp:
 // consistency (c = row sums of A), explicitness, stage counts (SPEC.md Table
 // 1), and the Butcher order conditions over all rooted trees, so that every
 // tableau has *exactly* its nominal order - a mistyped coefficient shows up

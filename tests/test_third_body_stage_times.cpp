@@ -142,7 +142,7 @@ double worst_difference(method_id m, const reference& ref) {
 
 }  // namespace
 
-TEST_CASE("third bodies are evaluated at every method's stage times", "[third-body]") {
+TEST_CASE("third bodies are evaluated at every method's stage times", "[third-body][slow]") {
     const reference ref;
     for (const method_info& m : method_registry()) {
         DYNAMIC_SECTION(m.name) {

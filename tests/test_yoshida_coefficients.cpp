@@ -1,5 +1,5 @@
 // Algebraic checks of the Yoshida (1990) composition weights in
-// src/schemes/yoshida.hpp.
+// kernels/schemes/yoshida.hpp.
 //
 // For a symmetric composition of a symmetric second-order method, order 2n
 // requires sum w = 1 and sum w^(2k+1) = 0 for k = 1..n-1, but these odd-power

@@ -27,6 +27,14 @@ enum class stabilise_mode {
 SWARMPROP_API stabilise_mode parse_stabilise_mode(const std::string& text, const std::string& origin);
 SWARMPROP_API const char* stabilise_mode_name(stabilise_mode mode) noexcept;
 
+// The bounds every interface checks against (library, CLI):
+// more threads than this is a mistake, not a machine (TBB's arena fails far
+// above; no machine we target has a tenth of it) ...
+inline constexpr unsigned max_threads = 4096;
+// ... and beyond 2^53 steps the step index t0 + k * step is no longer exact in
+// a double (duration / step may even overflow to infinity): the grid breaks.
+inline constexpr double max_steps = 9007199254740992.0;
+
 struct propagator_options {
     method_id method = method_id::rk4;
     force_model forces{};

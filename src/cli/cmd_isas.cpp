@@ -16,13 +16,15 @@ int run_isas(arguments args) {
     const std::span<const option_spec> no_options{};
     const parsed_options options = parse_options(args, no_options);
     if (options.help_requested()) {
-        std::fputs(format_help("swarmprop isas",
-                               "Lists the instruction sets the kernels are built for, whether this CPU can run\n"
-                               "them, and the default (the widest supported one, unless the environment\n"
-                               "variable SWARMPROP_FORCE_ISA names another). `propagate --isa NAME` picks one.",
-                               no_options)
-                       .c_str(),
-                   stdout);
+        std::fputs(
+            format_help("swarmprop isas",
+                        "Lists the instruction sets of the kernels, whether this build has them (CMake\n"
+                        "option SWARMPROP_ISAS), whether this CPU can run them, and the default (the\n"
+                        "widest supported one, unless the environment variable SWARMPROP_FORCE_ISA\n"
+                        "names another). `propagate --isa NAME` picks one.",
+                        no_options)
+                .c_str(),
+            stdout);
         return 0;
     }
     // A bad SWARMPROP_FORCE_ISA should not hide the list that helps fix it:
@@ -34,11 +36,11 @@ int run_isas(arguments args) {
     } catch (const input_error& e) {
         default_error = e.what();
     }
-    text_table table({"isa", "supported", "default"});
+    text_table table({"isa", "built", "supported", "default"});
     for (int i = 0; i < isa_count; ++i) {
         const isa which = static_cast<isa>(i);
-        table.add_row({std::string(isa_name(which)), isa_supported(which) ? "yes" : "no",
-                       chosen == which ? "*" : ""});
+        table.add_row({std::string(isa_name(which)), isa_built(which) ? "yes" : "no",
+                       isa_supported(which) ? "yes" : "no", chosen == which ? "*" : ""});
     }
     std::fputs(table.render().c_str(), stdout);
     if (!default_error.empty()) throw input_error(default_error);

@@ -82,9 +82,6 @@ propagate_request parse_request(const parsed_options& options) {
     request.options.method = *method;
     request.step = positive_number(*options.value("step"), "step");
     request.duration = positive_number(*options.value("duration"), "duration");
-    // Beyond 2^53 steps the step index is no longer exact in a double (and
-    // duration/step may even overflow to infinity): the grid itself breaks.
-    constexpr double max_steps = 9007199254740992.0;
     if (!(request.duration / request.step <= max_steps)) {
         throw usage_error("--duration " + options.value("duration").value() + " / --step " +
                           options.value("step").value() + " gives more than 2^53 steps");
@@ -105,9 +102,6 @@ propagate_request parse_request(const parsed_options& options) {
                          *options.value("duration"), "--duration", true);
     if (const auto threads = options.value("threads")) {
         request.options.threads = positive_integer(*threads, "threads");
-        // TBB crashes when asked for ~1e5 threads; no machine we target has a
-        // tenth of the bound, so it only turns a typo into a message.
-        constexpr unsigned max_threads = 4096;
         if (request.options.threads > max_threads) {
             throw usage_error("--threads \"" + *threads + "\": at most " + std::to_string(max_threads));
         }

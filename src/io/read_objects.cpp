@@ -199,7 +199,7 @@ private:
             }
         }
         // The same test, with the same rounding, as the kernels' impact check
-        // (kernels/block_runner.hpp): |r|^2 = fma(x, x, fma(y, y, z z)) < R^2,
+        // (kernels/tile_runner.hpp): |r|^2 = fma(x, x, fma(y, y, z z)) < R^2,
         // so an object the reader accepts is never flagged on load.
         const double r2 = std::fma(x, x, std::fma(y, y, z * z));
         if (r2 < constants::earth_mean_radius * constants::earth_mean_radius) {

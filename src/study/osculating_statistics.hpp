@@ -7,7 +7,6 @@
 #include <cstddef>
 #include <vector>
 
-#include "swarmprop/export.hpp"
 #include "swarmprop/state.hpp"
 
 namespace swarmprop::study {
@@ -24,9 +23,9 @@ struct osculating_values {
     std::array<double, element_count> value;  // m, indexed by element
     bool elliptic;
 };
-SWARMPROP_API osculating_values osculating(double x, double y, double z, double vx, double vy, double vz);
+osculating_values osculating(double x, double y, double z, double vx, double vy, double vz);
 
-class SWARMPROP_API osculating_statistics {
+class osculating_statistics {
 public:
     explicit osculating_statistics(std::size_t lanes);
 

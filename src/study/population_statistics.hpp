@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "study/study_run.hpp"
-#include "swarmprop/export.hpp"
 
 namespace swarmprop::study {
 
@@ -15,7 +14,7 @@ struct spread {
     double mean, stddev, median, max;
     std::size_t count;
 };
-SWARMPROP_API spread spread_of(std::vector<double> values);
+spread spread_of(std::vector<double> values);
 
 // Everything one row of the output says about one run (lengths in m).
 struct run_summary {
@@ -34,6 +33,6 @@ struct run_summary {
     double ns_per_object_step, ns_per_object_step_wall;
 };
 
-SWARMPROP_API run_summary summarise(const run_result& run, const run_result& reference);
+run_summary summarise(const run_result& run, const run_result& reference);
 
 }  // namespace swarmprop::study

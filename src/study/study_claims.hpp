@@ -16,7 +16,6 @@
 
 #include "study/population_statistics.hpp"
 #include "study/study_run.hpp"
-#include "swarmprop/export.hpp"
 
 namespace swarmprop::study {
 
@@ -26,16 +25,16 @@ struct method_series {
     std::vector<const run_result*> runs;
     std::vector<const run_summary*> summaries;
 };
-SWARMPROP_API method_series series_of(method_id m, const study_runs& runs, const std::vector<run_summary>& summaries);
+method_series series_of(method_id m, const study_runs& runs, const std::vector<run_summary>& summaries);
 
 // The largest step such that `keeps` holds at it and at every smaller step; nullopt if the smallest fails.
-SWARMPROP_API std::optional<double> largest_step_keeping(const method_series& s,
-                                                         const std::function<bool(const run_summary&)>& keeps);
+std::optional<double> largest_step_keeping(const method_series& s,
+                                           const std::function<bool(const run_summary&)>& keeps);
 
 // The observed order (see above); nullopt with fewer than two usable steps.
-SWARMPROP_API std::optional<double> observed_drift_order(const method_series& s);
+std::optional<double> observed_drift_order(const method_series& s);
 
-SWARMPROP_API std::string summary_markdown(const study_settings& settings, const study_runs& runs,
-                                           const std::vector<run_summary>& summaries);
+std::string summary_markdown(const study_settings& settings, const study_runs& runs,
+                             const std::vector<run_summary>& summaries);
 
 }  // namespace swarmprop::study

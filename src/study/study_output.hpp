@@ -7,8 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "swarmprop/export.hpp"
-
 namespace swarmprop::study {
 
 struct output_file {
@@ -19,12 +17,12 @@ struct output_file {
 // Before the run: throws input_error naming `dir` when it exists but is not a
 // directory (or is a symbolic link), or when it (or, if it does not exist yet,
 // its parent) is not a writable directory. Creates nothing.
-SWARMPROP_API void check_output_directory(const std::filesystem::path& dir);
+void check_output_directory(const std::filesystem::path& dir);
 
 // Creates `dir` if needed (not its parents), writes every file to a temporary
 // in it, then renames them over their targets. On a failure before the renames
 // no target changes and the temporaries are removed. Throws input_error for a
 // bad directory or file name, std::runtime_error for a failing write.
-SWARMPROP_API void write_output_files(const std::filesystem::path& dir, const std::vector<output_file>& files);
+void write_output_files(const std::filesystem::path& dir, const std::vector<output_file>& files);
 
 }  // namespace swarmprop::study

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "study/osculating_statistics.hpp"
-#include "swarmprop/export.hpp"
 #include "swarmprop/force_model.hpp"
 #include "swarmprop/methods.hpp"
 
@@ -31,7 +30,7 @@ struct study_settings {
 // Throws input_error naming the setting for an empty method or step list, a
 // step that is not finite and > 0 or is longer than the duration, a duplicate
 // step or method, lanes == 0 or > 2^20, or a duration that is not finite and > 0.
-SWARMPROP_API void validate(const study_settings& settings);
+void validate(const study_settings& settings);
 
 // The result of one (method, step) over the population.
 struct run_result {
@@ -56,8 +55,8 @@ struct run_result {
 };
 
 // One configuration on a copy of `initial`; runs on the calling thread.
-SWARMPROP_API run_result run_configuration(const study_settings& settings, const swarm_state& initial,
-                                           method_id method, double step);
+run_result run_configuration(const study_settings& settings, const swarm_state& initial, method_id method,
+                             double step);
 
 struct study_runs {
     std::vector<run_result> runs;  // methods x steps, method-major, in settings order
@@ -73,6 +72,6 @@ using progress_callback = std::function<void(const run_result&, std::size_t done
 
 // Validates, then runs everything; the reference run is reused from the sweep
 // when the sweep contains it. Results do not depend on the thread count.
-SWARMPROP_API study_runs run_study(const study_settings& settings, const progress_callback& progress = {});
+study_runs run_study(const study_settings& settings, const progress_callback& progress = {});
 
 }  // namespace swarmprop::study

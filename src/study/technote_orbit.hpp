@@ -4,7 +4,6 @@
 
 #include <cstddef>
 
-#include "swarmprop/export.hpp"
 #include "swarmprop/state.hpp"
 
 namespace swarmprop::study {
@@ -32,6 +31,6 @@ inline constexpr double technote_inclination_deg = 51.6;
 // additive recurrences of the golden ratio, sqrt(2) and sqrt(3) (a
 // low-discrepancy set: no random numbers, the same population on every
 // machine). Throws input_error for lanes == 0.
-SWARMPROP_API swarm_state technote_population(std::size_t lanes);
+swarm_state technote_population(std::size_t lanes);
 
 }  // namespace swarmprop::study

@@ -15,8 +15,7 @@ namespace yoshida_detail {
 // 2^(1/3) written out because std::cbrt is not constexpr in C++20 (GCC 12).
 // Digits from bc(1): e(l(2)/3) at scale 60; the literal rounds to the nearest
 // double. The test checks its cube against 2.
-inline constexpr double cube_root_of_two =
-    1.2599210498948731647672106072782283505702514647015;
+inline constexpr double cube_root_of_two = 1.2599210498948731647672106072782283505702514647015;
 
 // Triple-jump weights (Yoshida 1990; also Creutz & Gocksch 1989, Forest &
 // Ruth 1990): the unique real solution of 2 w1 + w0 = 1 and
@@ -41,8 +40,7 @@ inline constexpr double sy8_w4 = 0.166335809963315e1;
 inline constexpr double sy8_w5 = -0.106458714789183e1;
 inline constexpr double sy8_w6 = 0.136934946416871e1;
 inline constexpr double sy8_w7 = 0.629030650210433e0;
-inline constexpr double sy8_w0 =
-    1.0 - 2.0 * (sy8_w1 + sy8_w2 + sy8_w3 + sy8_w4 + sy8_w5 + sy8_w6 + sy8_w7);
+inline constexpr double sy8_w0 = 1.0 - 2.0 * (sy8_w1 + sy8_w2 + sy8_w3 + sy8_w4 + sy8_w5 + sy8_w6 + sy8_w7);
 
 }  // namespace yoshida_detail
 

@@ -58,7 +58,8 @@ template <int NB, class V>
 
 template <class V>
 gravity_limit_table make_gravity_limit_table() noexcept {
-    return {lane_ops<V>::width, {&gravity_limit_run<0, V>, &gravity_limit_run<1, V>, &gravity_limit_run<2, V>}};
+    return {lane_ops<V>::width,
+            {&gravity_limit_run<0, V>, &gravity_limit_run<1, V>, &gravity_limit_run<2, V>}};
 }
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

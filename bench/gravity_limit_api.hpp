@@ -1,4 +1,4 @@
-// The contract of the gravity micro-kernel (kernels/gravity_limit.hpp): the
+// The contract of the gravity micro-kernel (bench/gravity_limit.hpp): the
 // throughput limit that IEEE sqrt and div put on any point-mass propagator
 // here. Plain data and function pointers, like kernel_api.hpp.
 #pragma once
@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "kernel_api.hpp"
+#include "swarmprop/isa.hpp"
 
 namespace swarmprop::kernels {
 
@@ -32,10 +33,12 @@ struct gravity_limit_table {
     gravity_limit_kernel run[max_third_bodies + 1];  // [third-body count]
 };
 
-// One per ISA, defined in kernels/isa_<name>.cpp.
-const gravity_limit_table& gravity_limit_scalar() noexcept;
-const gravity_limit_table& gravity_limit_sse2() noexcept;
-const gravity_limit_table& gravity_limit_avx2() noexcept;
-const gravity_limit_table& gravity_limit_avx512() noexcept;
-
 }  // namespace swarmprop::kernels
+
+namespace swarmprop::bench {
+
+// The micro-kernel of an ISA that this build has kernels for
+// (bench/gravity_limit_isa.cpp.in, one TU per ISA).
+const kernels::gravity_limit_table& gravity_limit_for(isa which) noexcept;
+
+}  // namespace swarmprop::bench

@@ -21,17 +21,17 @@ struct scheme_of;
 // tests/test_rk_order_conditions.cpp proves; the rotational step truncates
 // dexp^-1 by it, kernels/attitude_rk.hpp.)
 #define SWARMPROP_RK_SCHEME(id, coefficients, p)                      \
-    template <>                                                   \
-    struct scheme_of<method_id::id> {                             \
+    template <>                                                       \
+    struct scheme_of<method_id::id> {                                 \
         static constexpr scheme_kind kind = scheme_kind::runge_kutta; \
-        static constexpr const auto& data = coefficients;            \
-        static constexpr int order = p;                              \
+        static constexpr const auto& data = coefficients;             \
+        static constexpr int order = p;                               \
     }
-#define SWARMPROP_SY_SCHEME(id, weights)                      \
-    template <>                                                   \
-    struct scheme_of<method_id::id> {                             \
+#define SWARMPROP_SY_SCHEME(id, weights)                              \
+    template <>                                                       \
+    struct scheme_of<method_id::id> {                                 \
         static constexpr scheme_kind kind = scheme_kind::composition; \
-        static constexpr const auto& data = weights;        \
+        static constexpr const auto& data = weights;                  \
     }
 
 SWARMPROP_RK_SCHEME(euler, euler_tableau, 1);
@@ -101,7 +101,8 @@ template <class F>
 constexpr void for_each_method(F&& f) {
     [&]<int... I>(std::integer_sequence<int, I...>) {
         (f(std::integral_constant<method_id, static_cast<method_id>(I)>{}), ...);
-    }(std::make_integer_sequence<int, method_count>{});
+    }
+    (std::make_integer_sequence<int, method_count>{});
 }
 
 }  // namespace swarmprop::schemes
