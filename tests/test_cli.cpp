@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "population.hpp"
@@ -52,15 +54,35 @@ void write_text(const fs::path& path, const std::string& text) {
 
 struct run_result {
     int exit_code = -1;  // -1: killed by a signal
+    int signal = 0;      // the signal that killed it; 0: it exited
     std::string out;
     std::string err;
 };
 
-// Runs the CLI with `args` in `dir` (stdout and stderr captured in files
+// How start_cli spawns the CLI, beyond the defaults of run_cli.
+struct spawn_settings {
+    // The child starts with SIGINT, SIGTERM, SIGHUP and SIGXFSZ at their
+    // default action and no signal blocked, as from an interactive shell,
+    // whatever this process does with them (a test runner under nohup,
+    // file_size_limit's SIG_IGN).
+    bool default_signals = false;
+    // Where its stdout goes instead of a capture file (run_result::out empty).
+    std::string stdout_path;
+};
+
+struct cli_process {
+    pid_t pid = 0;
+    fs::path out_file;  // empty: stdout not captured
+    fs::path err_file;
+};
+
+// Starts the CLI with `args` in `dir` (stdout and stderr captured in files
 // there). posix_spawn rather than system(): no shell, so no quoting issues.
-run_result run_cli(const fs::path& dir, const std::vector<std::string>& args) {
-    const fs::path out_file = dir / "cli.stdout";
-    const fs::path err_file = dir / "cli.stderr";
+cli_process start_cli(const fs::path& dir, const std::vector<std::string>& args,
+                      const spawn_settings& settings = {}) {
+    cli_process process;
+    process.out_file = settings.stdout_path.empty() ? dir / "cli.stdout" : fs::path();
+    process.err_file = dir / "cli.stderr";
     std::vector<std::string> storage = {SWARMPROP_CLI_PATH};
     storage.insert(storage.end(), args.begin(), args.end());
     std::vector<char*> argv;
@@ -70,27 +92,54 @@ run_result run_cli(const fs::path& dir, const std::vector<std::string>& args) {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const std::string out_path =
+        settings.stdout_path.empty() ? process.out_file.string() : settings.stdout_path;
+    posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, process.err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    if (settings.default_signals) {
+        sigset_t defaults, none;
+        sigemptyset(&defaults);
+        for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) sigaddset(&defaults, sig);
+        sigemptyset(&none);
+        posix_spawnattr_setsigdefault(&attributes, &defaults);
+        posix_spawnattr_setsigmask(&attributes, &none);
+        posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+    }
     const std::string cwd = fs::current_path().string();
     // Relative paths in `args` are relative to `dir`: change there for the
     // spawn only (posix_spawn_file_actions_addchdir_np is glibc-only).
     fs::current_path(dir);
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    const int spawned = posix_spawn(&process.pid, argv[0], &actions, &attributes, argv.data(), environ);
     fs::current_path(cwd);
+    posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     REQUIRE(spawned == 0);
+    return process;
+}
 
+// Waits for the process and collects what it wrote.
+run_result finish_cli(const cli_process& process) {
     int status = 0;
-    REQUIRE(waitpid(pid, &status, 0) == pid);
+    REQUIRE(waitpid(process.pid, &status, 0) == process.pid);
     run_result result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = read_text(out_file);
-    result.err = read_text(err_file);
-    fs::remove(out_file);
-    fs::remove(err_file);
+    result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    if (!process.out_file.empty()) {
+        result.out = read_text(process.out_file);
+        fs::remove(process.out_file);
+    }
+    result.err = read_text(process.err_file);
+    fs::remove(process.err_file);
     return result;
+}
+
+// Runs the CLI with `args` in `dir` to its end.
+run_result run_cli(const fs::path& dir, const std::vector<std::string>& args,
+                   const spawn_settings& settings = {}) {
+    return finish_cli(start_cli(dir, args, settings));
 }
 
 std::string number(double value) {
@@ -286,6 +335,111 @@ TEST_CASE("cli: a failing write exits 1 and leaves no output", "[cli]") {
         CHECK(leftovers(dir) == (existing ? std::vector<std::string>{"in.csv", "out.csv"}
                                           : std::vector<std::string>{"in.csv"}));
         if (existing) CHECK(read_text(dir / "out.csv") == "precious\n");
+    }
+}
+
+TEST_CASE("cli: a file-size limit fails the write with exit 1 instead of killing the run", "[cli]") {
+    // As under `ulimit -f` in a shell: SIGXFSZ at its default action, which
+    // kills a process whose write passes the limit (exit 153 in a shell, no
+    // message, the temporary left behind) unless the process ignores it.
+    const std::size_t n = 300;  // about 45 kB of output
+    const fs::path dir = scratch_dir("file_size_limit");
+    write_text(dir / "in.csv", population_csv(test::mixed_population(n, 5), identity_order(n)));
+    spawn_settings as_from_a_shell;
+    as_from_a_shell.default_signals = true;
+    run_result r;
+    {
+        const test::file_size_limit limit(8192);
+        r = run_cli(dir, propagate_args("in.csv", "out.csv"), as_from_a_shell);
+    }
+    INFO(r.err);
+    CHECK(r.signal == 0);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Contains("writing") && Contains("failed: File too large"));
+    CHECK(leftovers(dir) == std::vector<std::string>{"in.csv"});
+}
+
+namespace {
+
+// Whether `dir` holds a temporary of the output `name` (".NAME.tmp-PID-N").
+bool has_temporary(const fs::path& dir, const std::string& name) {
+    for (const auto& entry : fs::directory_iterator(dir))
+        if (entry.path().filename().string().starts_with("." + name + ".tmp-")) return true;
+    return false;
+}
+
+// Whether the process has ended (without reaping it).
+bool has_ended(pid_t pid) {
+    siginfo_t info{};
+    return waitid(P_PID, id_t(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid;
+}
+
+}  // namespace
+
+TEST_CASE("cli: an interrupted run removes its temporary and dies of the signal", "[cli][slow]") {
+    // 200,000 objects, one two-body step: the run is mostly reading (~18 MB)
+    // and writing (~19 MB), so that a signal can land while the output is
+    // being written.
+    const std::size_t n = 200000;
+    const fs::path dir = scratch_dir("interrupted");
+    write_text(dir / "in.csv", population_csv(test::mixed_population(n, 13), identity_order(n)));
+    const std::vector<std::string> args =
+        with(with(propagate_args("in.csv", "out.csv"), "--duration", "10"), "--bodies", "earth");
+    spawn_settings as_from_a_shell;
+    as_from_a_shell.default_signals = true;
+
+    const auto started = std::chrono::steady_clock::now();
+    const run_result complete = run_cli(dir, args, as_from_a_shell);
+    const std::chrono::duration<double> run_time = std::chrono::steady_clock::now() - started;
+    REQUIRE(complete.exit_code == 0);
+    const std::string reference = read_text(dir / "out.csv");
+    REQUIRE(lines_of(reference).size() == n + 1);
+
+    const std::map<int, std::string> names = {{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}, {SIGHUP, "SIGHUP"}};
+    // Runs the CLI over an existing output, sends `sig` when `ready` says
+    // so, and checks what is left: never a temporary; either the run ended
+    // normally with the complete output, or it died of the signal saying so,
+    // the old output untouched unless the new one had been put in place.
+    // Returns whether the signal came before the output was in place.
+    const auto interrupt = [&](int sig, auto ready) {
+        write_text(dir / "out.csv", "precious\n");
+        const cli_process process = start_cli(dir, args, as_from_a_shell);
+        ready(process.pid);
+        kill(process.pid, sig);
+        const run_result r = finish_cli(process);
+        INFO("signal " << names.at(sig) << "; stderr: " << r.err);
+        CHECK_FALSE(has_temporary(dir, "out.csv"));
+        CHECK(leftovers(dir) == std::vector<std::string>{"in.csv", "out.csv"});
+        if (r.signal == 0) {
+            CHECK(r.exit_code == 0);
+            CHECK(read_text(dir / "out.csv") == reference);
+            return false;
+        }
+        CHECK(r.signal == sig);  // a shell's status 128 + sig
+        CHECK_THAT(r.err, Contains("swarmprop: interrupted by " + names.at(sig)));
+        const bool before_output = r.err.find("no output written") != std::string::npos;
+        CHECK(read_text(dir / "out.csv") == (before_output ? "precious\n" : reference));
+        return before_output;
+    };
+
+    // Right after the temporary appears: the signal comes while it is written.
+    for (const int sig : {SIGTERM, SIGINT, SIGHUP}) {
+        bool writing = false;
+        const bool before_output = interrupt(sig, [&](pid_t pid) {
+            while (!has_ended(pid) && !(writing = has_temporary(dir, "out.csv")))
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        });
+        INFO("signal " << names.at(sig));
+        REQUIRE(writing);
+        CHECK(before_output);
+    }
+    // At random times, from reading the input to after the end.
+    std::mt19937 bits(19);
+    std::uniform_real_distribution<double> fraction(0.0, 1.1);
+    for (int trial = 0; trial < 6; ++trial) {
+        const auto delay = std::chrono::duration<double>(fraction(bits) * run_time.count());
+        INFO("trial " << trial << ": signal after " << delay.count() << " s");
+        interrupt(SIGTERM, [&](pid_t) { std::this_thread::sleep_for(delay); });
     }
 }
 

@@ -83,6 +83,21 @@ SWARMPROP_API void write_objects_csv(const std::filesystem::path& path,
                                      std::span<const std::string> ids, const swarm_state& state,
                                      std::span<const named_column> extra_columns = {});
 
+// What remove_unfinished_outputs() did.
+struct unfinished_outputs {
+    std::size_t removed = 0;    // temporaries of writes in progress, unlinked
+    std::size_t committed = 0;  // outputs this process had already put in place before
+};
+
+// For a program's handler of SIGINT, SIGTERM and the like: removes the
+// temporary file of every write in progress in this process
+// (write_objects_csv; up to 64 at once), so that an interrupted program leaves
+// no hidden `.NAME.tmp-PID-N` behind. Async-signal-safe (lock-free atomics and
+// unlink only). Afterwards every write in progress fails and none can start:
+// call it on the way out only, then end the process (e.g. re-raise the signal
+// with its default action).
+SWARMPROP_API unfinished_outputs remove_unfinished_outputs() noexcept;
+
 // The text write_objects_csv would write, for callers that send it elsewhere.
 SWARMPROP_API std::string format_objects_csv(std::span<const std::string> ids,
                                              const swarm_state& state,

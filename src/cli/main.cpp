@@ -8,6 +8,7 @@
 
 #include "cli/cli_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/interrupts.hpp"
 
 namespace {
 
@@ -41,6 +42,7 @@ void print_overview(std::FILE* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    install_interrupt_handlers();
     const std::vector<std::string_view> all(argv + 1, argv + argc);
     if (all.empty()) {
         print_overview(stderr);
@@ -61,7 +63,9 @@ int main(int argc, char** argv) {
         return exit_usage;
     }
     try {
-        return chosen->run(arguments(all).subspan(1));
+        const int status = chosen->run(arguments(all).subspan(1));
+        if (interrupt_in_progress()) await_interrupt_end();
+        return status;
     } catch (const usage_error& e) {
         std::fprintf(stderr, "swarmprop %s: error: %s\nRun 'swarmprop %s --help' for usage.\n", name.c_str(),
                      e.what(), name.c_str());
@@ -70,6 +74,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "swarmprop %s: error: %s\n", name.c_str(), e.what());
         return exit_usage;
     } catch (const std::exception& e) {
+        // A write cut short by the interrupt handler fails too: the handler
+        // reports it, and the process is to die of the signal, not exit 1.
+        if (interrupt_in_progress()) await_interrupt_end();
         std::fprintf(stderr, "swarmprop %s: failed: %s\n", name.c_str(), e.what());
         return exit_failure;
     }

@@ -11,6 +11,7 @@
 #include <string>
 #include <system_error>
 
+#include "io/pending_outputs.hpp"
 #include "swarmprop/errors.hpp"
 
 namespace swarmprop::detail {
@@ -48,7 +49,8 @@ atomic_file::atomic_file(std::filesystem::path target) : m_target(std::move(targ
     // O_EXCL: never adopt a file someone else created under the same name.
     for (int attempt = 0; attempt < 100 && m_fd < 0; ++attempt) {
         m_temp = directory / (stem + "-" + std::to_string(g_temp_counter++));
-        m_fd = ::open(m_temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        // Registered, so that a signal handler can remove it (pending_outputs.hpp).
+        m_fd = create_pending_output(m_temp.c_str(), O_WRONLY | O_EXCL | O_CLOEXEC, 0666, &m_slot);
         if (m_fd < 0 && errno != EEXIST) break;
     }
     if (m_fd < 0) {
@@ -93,7 +95,7 @@ void atomic_file::commit() {
         const int error = errno;
         throw std::runtime_error("closing " + quoted(m_temp) + " failed: " + errno_text(error));
     }
-    if (::rename(m_temp.c_str(), m_target.c_str()) != 0) {
+    if (commit_pending_output(m_slot, m_temp.c_str(), m_target.c_str()) != 0) {
         const int error = errno;
         throw std::runtime_error("renaming " + quoted(m_temp) + " to " + quoted(m_target) +
                                  " failed: " + errno_text(error));
@@ -113,7 +115,7 @@ void atomic_file::discard() noexcept {
         (void)::close(m_fd);
         m_fd = -1;
     }
-    if (!m_temp.empty()) (void)::unlink(m_temp.c_str());
+    if (!m_temp.empty()) discard_pending_output(m_slot, m_temp.c_str());
 }
 
 }  // namespace swarmprop::detail

@@ -4,7 +4,9 @@
 // disk and renames it over the target, which POSIX makes atomic within one
 // directory. Until then, and whenever anything fails, the target keeps its old
 // content (or stays absent) and the temporary is removed, so an interrupted or
-// failed run never leaves a truncated result that looks like a real one.
+// failed run never leaves a truncated result that looks like a real one. The
+// temporary is registered (pending_outputs.hpp), so that a program's signal
+// handler can remove it too (remove_unfinished_outputs, swarmprop/io.hpp).
 #pragma once
 
 #include <filesystem>
@@ -35,6 +37,7 @@ private:
     std::filesystem::path m_target;
     std::filesystem::path m_temp;
     int m_fd = -1;
+    int m_slot = -1;  // in the registry of pending_outputs.hpp
     bool m_committed = false;
 };
 
