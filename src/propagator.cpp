@@ -5,6 +5,7 @@
 #include "swarmprop/propagator.hpp"
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -162,7 +163,13 @@ propagator& propagator::operator=(propagator&&) noexcept = default;
 
 const propagator_options& propagator::options() const noexcept { return m_impl->options; }
 isa propagator::kernel_isa() const noexcept { return m_impl->chosen_isa; }
-unsigned propagator::thread_count() const noexcept { return m_impl->threads; }
+unsigned propagator::thread_count() const noexcept {
+    // An arena of more threads than TBB allows the process runs with the
+    // allowed number (TBB warns once and ignores the rest of the request).
+    const std::size_t allowed =
+        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+    return unsigned(std::min<std::size_t>(m_impl->threads, std::max<std::size_t>(allowed, 1)));
+}
 
 template <class TimeOf, class StepOf>
 propagation_summary propagator::impl::run(swarm_state& state, std::size_t count, TimeOf t_of,

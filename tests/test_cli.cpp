@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <tbb/global_control.h>
 
 #include "population.hpp"
 #include "scratch_files.hpp"
@@ -313,6 +316,144 @@ TEST_CASE("cli: bad input is refused, naming it, and leaves no output", "[cli]")
         CHECK(read_text(dir / "out.csv") == "precious\n");
         CHECK(leftovers(dir) == std::vector<std::string>{"bad.csv", "out.csv"});
     }
+}
+
+namespace {
+
+struct refusal {
+    std::string name;
+    std::string input_text;           // written to bad.csv
+    std::vector<std::string> args;    // the command line, output out.csv
+    std::vector<std::string> expect;  // each must appear in stderr
+    std::vector<std::string> absent;  // none may appear in stderr
+};
+
+// Each case exits 2 with its words on stderr and leaves no output, nor
+// touches an existing one.
+void check_refusals(const fs::path& dir, const std::vector<refusal>& cases) {
+    for (const refusal& c : cases) {
+        INFO("case: " << c.name);
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        write_text(dir / "bad.csv", c.input_text);
+        const run_result fresh = run_cli(dir, c.args);
+        INFO("stderr: " << fresh.err.substr(0, 2000));
+        CHECK(fresh.exit_code == 2);
+        for (const std::string& text : c.expect) CHECK_THAT(fresh.err, Contains(text));
+        for (const std::string& text : c.absent) CHECK_THAT(fresh.err, !Contains(text));
+        CHECK(fresh.out.empty());
+        CHECK(leftovers(dir) == std::vector<std::string>{"bad.csv"});
+        write_text(dir / "out.csv", "precious\n");
+        CHECK(run_cli(dir, c.args).exit_code == 2);
+        CHECK(read_text(dir / "out.csv") == "precious\n");
+    }
+}
+
+// `text` (ASCII) as UTF-16LE with its byte-order mark, as spreadsheet
+// programs save "Unicode text".
+std::string utf16le(const std::string& text) {
+    std::string out = "\xFF\xFE";
+    for (const char c : text) {
+        out.push_back(c);
+        out.push_back('\0');
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("cli: refusals name the real problem in a few words", "[cli]") {
+    const auto args = propagate_args("bad.csv", "out.csv");
+    const std::string long_id(200000, 'd');
+    const double just_below = std::nextafter(constants::earth_mean_radius, 0.0);
+    const std::vector<refusal> cases = {
+        {"a long duplicate id is cut",
+         good_header + long_id + ",7000000,0,0,0,7546,0\n" + long_id + ",7100000,0,0,0,7490,0\n",
+         args,
+         {"bad.csv:3", "duplicate id 'dddd", "...' (200000 characters)", "first used on line 2"}},
+        {"a NUL byte in the header",
+         "id,x,y,z,vx,vy,vz" + std::string(1, '\0') + "\n" + good_rows,
+         args,
+         {"bad.csv:1", "the header has a NUL byte in column 7", "\"vz\\x00\""},
+         {"missing required column"}},
+        {"one ulp below the surface",
+         good_header + "sat-1," + number(just_below) + ",0,0,0,7546,0\n",
+         args,
+         {"bad.csv:2", "'sat-1' is inside the Earth", " m < 6371008.8 m"},
+         {"6371.009 km < 6371.009 km"}},
+        {"an output path ending with a slash",
+         good_header + good_rows,
+         with(args, "--output", "out.csv/"),
+         {"--output 'out.csv/'", "ends with '/', so it names a directory, not a file"},
+         {"is a directory"}},
+        {"an executable as input",
+         read_text(SWARMPROP_CLI_PATH),
+         args,
+         {"bad.csv: not a text file", "of its first 4096 bytes are NUL, other control bytes or not UTF-8"},
+         {"carriage return", "CR-only", "missing required column"}},
+        {"UTF-16 text",
+         utf16le(good_header + good_rows),
+         args,
+         {"bad.csv: the file is UTF-16 text", "UTF-8"}},
+    };
+    const fs::path dir = scratch_dir("refusals");
+    check_refusals(dir, cases);
+    // The long id is named in 60 characters, not 200,000.
+    write_text(dir / "bad.csv", cases[0].input_text);
+    CHECK(run_cli(dir, args).err.size() < 300);
+    // Below the surface by one ulp: the two numbers differ as printed.
+    write_text(dir / "bad.csv", cases[2].input_text);
+    const std::string message = run_cli(dir, args).err;
+    const std::size_t from = message.find("|r| = ") + 6;
+    CHECK(message.substr(from, message.find(" m <") - from) != "6371008.8");
+
+    SECTION("text with a few odd bytes is still text") {
+        // ISO 8859-1 ids (not UTF-8), a tab and an ESC in a column name:
+        // read as before, not called binary.
+        write_text(dir / "latin1.csv",
+                   "id,x,y,z,vx,vy,vz,no\x1bte\tx\n"
+                   "capteur-\xE9t\xE9,7000000,0,0,0,7546,0,1\n"
+                   "d\xE9"
+                   "bris,0,7100000,0,-7490,0,0,2\n");
+        const run_result r = run_cli(dir, propagate_args("latin1.csv", "out.csv"));
+        INFO(r.err);
+        CHECK(r.exit_code == 0);
+    }
+}
+
+TEST_CASE("cli: the summary says how many threads ran", "[cli]") {
+    const fs::path dir = scratch_dir("threads_granted");
+    write_text(dir / "in.csv", good_header + good_rows);
+    const run_result r = run_cli(dir, with(propagate_args("in.csv", "out.csv"), "--threads", "4096"));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    // What TBB grants this process (the child has the same CPUs).
+    const std::size_t granted = std::min<std::size_t>(
+        4096, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+    CHECK(summary_value(r.out, "threads") ==
+          std::to_string(granted) + (granted < 4096 ? " (4096 requested)" : ""));
+    CHECK_THAT(r.err, !Contains("TBB Warning"));
+}
+
+TEST_CASE("cli: a summary that cannot be written fails the run", "[cli]") {
+    if (!fs::exists("/dev/full")) {
+        WARN("no /dev/full here: a failing stdout is not exercised");
+        return;
+    }
+    const fs::path dir = scratch_dir("stdout_full");
+    write_text(dir / "in.csv", good_header + good_rows);
+    spawn_settings to_dev_full;
+    to_dev_full.stdout_path = "/dev/full";
+    for (const std::vector<std::string>& args :
+         {propagate_args("in.csv", "out.csv"), std::vector<std::string>{"methods"},
+          std::vector<std::string>{"--help"}}) {
+        INFO(args.front());
+        const run_result r = run_cli(dir, args, to_dev_full);
+        CHECK(r.exit_code == 1);
+        CHECK_THAT(r.err, Contains("writing to standard output failed: No space left on device"));
+    }
+    // The output file itself is complete: only its summary was lost.
+    CHECK(lines_of(read_text(dir / "out.csv")).size() == 3);
 }
 
 TEST_CASE("cli: a failing write exits 1 and leaves no output", "[cli]") {

@@ -2,6 +2,9 @@
 // on a neighbour that fails.
 #include <catch2/catch.hpp>
 
+#include <tbb/global_control.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -46,6 +49,22 @@ TEST_CASE("threads and tile size do not change any bit", "[reproducible]") {
             REQUIRE(same_lane(a, i, c, i));
         }
     }
+}
+
+TEST_CASE("thread_count() is what TBB grants and not what was asked", "[threads]") {
+    const std::size_t allowed =
+        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+    CHECK(propagator(options(method_id::rk4, 4096, 1024)).thread_count() ==
+          std::min<std::size_t>(4096, allowed));
+    CHECK(propagator(options(method_id::rk4, 1, 1024)).thread_count() == 1);
+    const propagator two(options(method_id::rk4, 2, 1024));
+    {
+        // A limit set by the application after the propagator was made counts too.
+        const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+        CHECK(two.thread_count() == 1);
+        CHECK(propagator(options(method_id::rk4, 0, 1024)).thread_count() == 1);
+    }
+    CHECK(two.thread_count() == std::min<std::size_t>(2, allowed));
 }
 
 TEST_CASE("a lane gives the same bits alone, in a batch, or moved to another slot", "[reproducible]") {

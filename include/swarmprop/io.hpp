@@ -21,6 +21,9 @@
 // Line ends may be LF or CRLF (a carriage return elsewhere, as in a file with
 // CR-only line ends, is an error); a final newline is optional; a UTF-8
 // byte-order mark is skipped; lines that are completely empty are skipped.
+// A file that is plainly not text (over a tenth of its first 4 KiB NUL, other
+// control bytes or not UTF-8: an executable, a compressed file) or is UTF-16
+// is refused as such, and so is a header with a NUL byte in a column name.
 //
 // Every problem throws input_error naming the file, the 1-based line, the
 // column and the offending text (control bytes in it written as escapes such

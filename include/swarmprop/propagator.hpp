@@ -68,8 +68,10 @@ public:
 
     const propagator_options& options() const noexcept;
     isa kernel_isa() const noexcept;
-    // The worker threads it really uses (options.threads, or TBB's default
-    // concurrency, which respects the process's CPU affinity, for 0).
+    // The worker threads it really uses: options.threads (TBB's default
+    // concurrency, which respects the process's CPU affinity, for 0), but no
+    // more than TBB allows the process at the time of the call
+    // (tbb::global_control::max_allowed_parallelism: by default the cores).
     unsigned thread_count() const noexcept;
 
     // Lanes with attitude (swarm_state::has_attitude) have their orientation

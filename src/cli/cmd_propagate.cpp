@@ -3,6 +3,9 @@
 // Every option is checked before the input is read, and the input before any
 // step is taken, so mistakes cost no run time; the output is written only at
 // the end and atomically, so a failed run leaves no file (and no clobbered one).
+#include <tbb/global_control.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -32,18 +35,19 @@ constexpr option_spec propagate_options[] = {
      "objects: columns id,x,y,z,vx,vy,vz [ax0,ay0,az0] in m, m/s, m/s^2; optional attitude "
      "qw,qx,qy,qz,wx,wy,wz,I1,I2,I3 [tx,ty,tz,damping]",
      true},
-    {"output", "OUT.csv", "final states (id,x,y,z,vx,vy,vz[,attitude],stabilised_steps,status); replaced atomically",
-     true},
+    {"output", "OUT.csv",
+     "final states (id,x,y,z,vx,vy,vz[,attitude],stabilised_steps,status); replaced atomically", true},
     {"method", "NAME", "integration method; `swarmprop methods` lists them", true},
     {"step", "SECONDS", "step length, > 0", true},
     {"duration", "SECONDS", "time to propagate, > 0; a remainder shortens the last step", true},
     {"bodies", "LIST", "earth, earth,moon, earth,sun or earth,moon,sun (default earth,moon,sun)"},
     {"epoch", "ISO-8601", "TT epoch of the input states, e.g. 2024-03-01T00:00:00 (default J2000.0)"},
-    {"threads", "N", "worker threads, 1 .. 4096 (default: all cores)"},
+    {"threads", "N", "worker threads, 1 .. 4096; no more than TBB grants run (default: all cores)"},
     {"isa", "NAME", "kernel instruction set; `swarmprop isas` lists them (default: the best)"},
     {"stabilise", "MODE", "orbit stabilisation (Encke): auto, off or always (default auto)"},
     {"stabilise-threshold", "X", "auto: stabilise when a step covers more than X of an orbit (default 1e-3)"},
-    {"gravity-gradient", "on|off", "gravity-gradient torque (with its damping) on objects with attitude (default on)"},
+    {"gravity-gradient", "on|off",
+     "gravity-gradient torque (with its damping) on objects with attitude (default on)"},
 };
 
 constexpr std::string_view default_epoch_text = "2000-01-01T12:00:00 TT (J2000.0)";
@@ -55,6 +59,7 @@ struct propagate_request {
     double step = 0.0;
     double duration = 0.0;
     std::string epoch_text{default_epoch_text};
+    unsigned threads_requested = 0;  // --threads; 0: all cores
 };
 
 std::string valid_method_names() {
@@ -101,10 +106,16 @@ propagate_request parse_request(const parsed_options& options) {
     check_ephemeris_span(request.options.forces, request.duration, options.value("epoch"),
                          *options.value("duration"), "--duration", true);
     if (const auto threads = options.value("threads")) {
-        request.options.threads = positive_integer(*threads, "threads");
-        if (request.options.threads > max_threads) {
+        request.threads_requested = positive_integer(*threads, "threads");
+        if (request.threads_requested > max_threads) {
             throw usage_error("--threads \"" + *threads + "\": at most " + std::to_string(max_threads));
         }
+        // No more than TBB grants: the rest would not run, and asking for it
+        // makes TBB print a warning of its own.
+        const std::size_t allowed =
+            tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+        request.options.threads =
+            unsigned(std::min<std::size_t>(request.threads_requested, std::max<std::size_t>(allowed, 1)));
     }
     if (const auto isa_text = options.value("isa")) {
         const std::optional<isa> which = parse_isa(*isa_text);
@@ -137,8 +148,11 @@ propagate_request parse_request(const parsed_options& options) {
     return request;
 }
 
+// The threads that ran, and the request when it was more than TBB granted.
 std::string threads_text(unsigned requested, unsigned used) {
-    return std::to_string(used) + (requested == 0 ? " (all cores)" : "");
+    if (requested == 0) return std::to_string(used) + " (all cores)";
+    if (requested != used) return std::to_string(used) + " (" + std::to_string(requested) + " requested)";
+    return std::to_string(used);
 }
 
 // One "label: value" line of the summary, values aligned for the eye and
@@ -162,7 +176,7 @@ void print_summary(const propagate_request& request, const object_table& table, 
     if (!table.ignored_columns.empty()) {
         std::string names;
         for (const std::string& n : table.ignored_columns)
-            names += (names.empty() ? "'" : ", '") + detail::printable(n) + "'";
+            names += (names.empty() ? "" : ", ") + detail::named(n);
         summary_line("ignored columns", names);
     }
     summary_line("objects", std::to_string(table.ids.size()));
@@ -178,7 +192,7 @@ void print_summary(const propagate_request& request, const object_table& table, 
     }
     summary_line("epoch", request.epoch_text);
     summary_line("isa", std::string(isa_name(engine.kernel_isa())));
-    summary_line("threads", threads_text(request.options.threads, engine.thread_count()));
+    summary_line("threads", threads_text(request.threads_requested, engine.thread_count()));
     summary_line("steps", std::to_string(summary.steps) + " (step " + format("%.17g", request.step) +
                               " s, duration " + format("%.17g", request.duration) + " s)");
     std::string stabilisation = stabilise_mode_name(request.options.stabilise);
@@ -205,7 +219,7 @@ void print_summary(const propagate_request& request, const object_table& table, 
         const lane_status s = table.state.status(i);
         if (s == lane_status::ok) continue;
         if (++failed <= max_examples) {
-            examples += "  " + detail::printable(table.ids[i]) + " (input line " +
+            examples += "  " + detail::abridged(table.ids[i]) + " (input line " +
                         std::to_string(table.source_lines[i]) + "): " + lane_status_name(s) + "\n";
         }
     }

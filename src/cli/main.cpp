@@ -1,6 +1,8 @@
 // `swarmprop COMMAND [OPTIONS]`: dispatch to the subcommands and turn their
 // exceptions into messages and exit statuses.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <string_view>
@@ -39,6 +41,19 @@ void print_overview(std::FILE* out) {
     std::fprintf(out, "\nRun 'swarmprop COMMAND --help' for the options of a command.\n");
 }
 
+// `status`, or exit_failure when what the command wrote to stdout (the
+// summary a script reads, a listing) did not all get there, e.g. stdout on a
+// full disk: exit() would flush it and drop the error.
+int with_stdout_checked(int status, const char* who) {
+    errno = 0;
+    const bool flushed = std::fflush(stdout) == 0;
+    const int error = errno;
+    if (flushed && !std::ferror(stdout)) return status;
+    std::fprintf(stderr, "%s: failed: writing to standard output failed%s%s\n", who, error != 0 ? ": " : "",
+                 error != 0 ? std::strerror(error) : "");
+    return exit_failure;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,7 +65,7 @@ int main(int argc, char** argv) {
     }
     if (all.front() == "-h" || all.front() == "--help" || all.front() == "help") {
         print_overview(stdout);
-        return exit_ok;
+        return with_stdout_checked(exit_ok, "swarmprop");
     }
     const std::string name(all.front());
     const command* chosen = nullptr;
@@ -65,7 +80,7 @@ int main(int argc, char** argv) {
     try {
         const int status = chosen->run(arguments(all).subspan(1));
         if (interrupt_in_progress()) await_interrupt_end();
-        return status;
+        return with_stdout_checked(status, ("swarmprop " + name).c_str());
     } catch (const usage_error& e) {
         std::fprintf(stderr, "swarmprop %s: error: %s\nRun 'swarmprop %s --help' for usage.\n", name.c_str(),
                      e.what(), name.c_str());

@@ -12,10 +12,11 @@ namespace swarmprop::cli {
 void check_output_path(const std::filesystem::path& path, std::string_view option) {
     const std::string where = "--" + std::string(option) + " '" + path.string() + "': ";
     if (path.empty()) throw usage_error("--" + std::string(option) + " '': the path is empty");
+    // "x.csv/" may not exist as a directory, but as a path it names one.
+    if (path.filename().empty())
+        throw usage_error(where + "ends with '/', so it names a directory, not a file");
     std::error_code ec;
-    if (path.filename().empty() || std::filesystem::is_directory(path, ec)) {
-        throw usage_error(where + "is a directory, not a file");
-    }
+    if (std::filesystem::is_directory(path, ec)) throw usage_error(where + "is a directory, not a file");
     // The output replaces its target by rename: only a regular file may be
     // replaced, never a device, FIFO or socket (as root, --output /dev/null
     // would otherwise replace /dev/null), nor a symbolic link (the rename

@@ -34,8 +34,10 @@ std::filesystem::path directory_of(const std::filesystem::path& target) {
 }  // namespace
 
 atomic_file::atomic_file(std::filesystem::path target) : m_target(std::move(target)) {
+    if (m_target.empty()) throw input_error("the output path is empty");
     if (m_target.filename().empty()) {
-        throw input_error("output path " + quoted(m_target) + " does not name a file");
+        throw input_error("output path " + quoted(m_target) +
+                          " ends with '/', so it names a directory, not a file");
     }
     std::error_code ec;
     if (std::filesystem::is_directory(m_target, ec)) {

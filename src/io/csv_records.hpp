@@ -21,6 +21,9 @@ struct csv_record {
 class csv_record_reader {
 public:
     // `source_name` only labels messages. A UTF-8 byte-order mark is skipped.
+    // Throws input_error for text that is plainly not a text file (over a
+    // tenth of the first 4 KiB NUL, other control bytes or not UTF-8) or is
+    // UTF-16.
     csv_record_reader(std::string_view text, std::string_view source_name);
 
     // Fills `record` with the next record that is not a blank line; false at

@@ -37,15 +37,29 @@ inline std::string printable(std::string_view text) {
     return out;
 }
 
-// printable(text) in double quotes; long text (a binary file read by
-// mistake) is cut at 60 bytes and its length given, so that it does not
-// flood the terminal.
-inline std::string shown(std::string_view text) {
+// printable(text) between `quote`s (none: empty); long text (a binary file
+// read by mistake, a runaway id) is cut at 60 bytes, at the start of a UTF-8
+// character, and its length given, so that it does not flood the terminal.
+inline std::string abridged(std::string_view text, std::string_view quote = {}) {
     constexpr std::size_t limit = 60;
-    std::string out = "\"";
-    out += printable(text.substr(0, limit));
-    if (text.size() <= limit) return out + "\"";
-    return out + "...\" (" + std::to_string(text.size()) + " characters)";
+    std::string out(quote);
+    if (text.size() <= limit) return out + printable(text) + std::string(quote);
+    std::size_t cut = limit;
+    // Back to the start of a character: continuation bytes are 10xxxxxx
+    // (at most 3 of them in UTF-8).
+    while (cut > limit - 3 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    return out + printable(text.substr(0, cut)) + "..." + std::string(quote) + " (" +
+           std::to_string(text.size()) + " characters)";
+}
+
+// A field's text in double quotes, cut as by abridged().
+inline std::string shown(std::string_view text) {
+    return abridged(text, "\"");
+}
+
+// A name (an id, a column name) in single quotes, cut as by abridged().
+inline std::string named(std::string_view text) {
+    return abridged(text, "'");
 }
 
 }  // namespace swarmprop::detail

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -33,7 +34,7 @@ constexpr std::size_t attitude_count = attitude_component_count;
 // qw .. I3 come together or not at all; tx, ty, tz, damping are optional with them.
 constexpr std::size_t attitude_required = static_cast<std::size_t>(attitude_component::I3) + 1;
 
-using detail::printable;
+using detail::named;
 using detail::shown;
 
 std::string required_column_list() {
@@ -85,10 +86,16 @@ private:
         std::unordered_map<std::string, std::size_t> seen;
         for (std::size_t i = 0; i < header.fields.size(); ++i) {
             const std::string& name = header.fields[i];
+            // Such a name matches no column ("vz\0" is not "vz"): without this,
+            // the message would be a missing column that is plainly there.
+            if (name.find('\0') != std::string::npos) {
+                fail(header.line, "the header has a NUL byte in column " + std::to_string(i + 1) + " (" +
+                                      shown(name) + "); a text file has none");
+            }
             if (!name.empty()) {
                 const auto [it, inserted] = seen.emplace(name, i);
                 if (!inserted) {
-                    fail(header.line, "column '" + printable(name) + "' appears twice (columns " +
+                    fail(header.line, "column " + named(name) + " appears twice (columns " +
                                           std::to_string(it->second + 1) + " and " + std::to_string(i + 1) +
                                           ")");
                 }
@@ -171,8 +178,8 @@ private:
         if (id.empty()) fail(row.line, "column 'id': the id is empty");
         const auto [first, inserted] = m_first_line.emplace(id, row.line);
         if (!inserted) {
-            fail(row.line, "duplicate id '" + printable(id) + "' (first used on line " +
-                               std::to_string(first->second) + ")");
+            fail(row.line,
+                 "duplicate id " + named(id) + " (first used on line " + std::to_string(first->second) + ")");
         }
         std::array<double, numeric_count> values{};
         for (std::size_t c = 0; c < numeric_count; ++c) {
@@ -202,13 +209,29 @@ private:
         // (kernels/tile_runner.hpp): |r|^2 = fma(x, x, fma(y, y, z z)) < R^2,
         // so an object the reader accepts is never flagged on load.
         const double r2 = std::fma(x, x, std::fma(y, y, z * z));
-        if (r2 < constants::earth_mean_radius * constants::earth_mean_radius) {
-            const double radius = std::sqrt(r2);
-            char numbers[96];
-            std::snprintf(numbers, sizeof numbers, "|r| = %.3f km < %.3f km", radius / 1000.0,
-                          constants::earth_mean_radius / 1000.0);
-            fail(line, "object '" + printable(id) + "' is inside the Earth: " + numbers);
+        const double radius2 = constants::earth_mean_radius * constants::earth_mean_radius;
+        if (r2 < radius2)
+            fail(line, "object " + named(id) + " is inside the Earth: " + below_surface_text(r2, radius2));
+    }
+
+    // "|r| = A < B" in km to the metre, or where that would show two equal
+    // numbers (an object just below the surface), in metres to the last
+    // bit; and where sqrt rounds |r| up to the radius itself, the squares
+    // that were compared.
+    static std::string below_surface_text(double r2, double radius2) {
+        const auto shortest = [](double value) {
+            char text[32];
+            return std::string(text, std::to_chars(text, text + sizeof text, value).ptr);
+        };
+        const double radius = std::sqrt(r2);
+        char km[2][32];
+        std::snprintf(km[0], sizeof km[0], "%.3f", radius / 1000.0);
+        std::snprintf(km[1], sizeof km[1], "%.3f", constants::earth_mean_radius / 1000.0);
+        if (std::string_view(km[0]) != km[1]) return "|r| = " + std::string(km[0]) + " km < " + km[1] + " km";
+        if (radius < constants::earth_mean_radius) {
+            return "|r| = " + shortest(radius) + " m < " + shortest(constants::earth_mean_radius) + " m";
         }
+        return "|r|^2 = " + shortest(r2) + " m^2 < " + shortest(radius2) + " m^2";
     }
 
     // An object's attitude: every attitude field empty = no attitude; else
@@ -230,9 +253,8 @@ private:
             return;
         }
         if (empty) {
-            fail(row.line, "object '" + printable(id) + "': column '" +
-                               std::string(attitude_column_names[*empty]) + "' is empty while '" +
-                               std::string(attitude_column_names[*filled]) +
+            fail(row.line, "object " + named(id) + ": column '" + std::string(attitude_column_names[*empty]) +
+                               "' is empty while '" + std::string(attitude_column_names[*filled]) +
                                "' is set (leave every attitude field empty for an object without attitude)");
         }
         for (std::size_t c = 0; c < attitude_count; ++c) {
@@ -241,8 +263,7 @@ private:
             v[c] = detail::trim_blanks(text).empty() ? 0.0 : parse_field(row, *m_layout.attitude[c], attitude_column_names[c]);
         }
         if (const auto issue = detail::check_attitude(v)) {
-            fail(row.line,
-                 "object '" + printable(id) + "': column '" + issue->column + "': " + issue->message);
+            fail(row.line, "object " + named(id) + ": column '" + issue->column + "': " + issue->message);
         }
         const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
         for (int c = 0; c < 4; ++c) v[c] /= norm;
