@@ -19,6 +19,7 @@
 
 #include "attitude_checks.hpp"
 #include "body_ephemeris.hpp"
+#include "domain_checks.hpp"
 #include "evaluation_times.hpp"
 #include "kernel_dispatch.hpp"
 #include "swarmprop/constants.hpp"
@@ -155,6 +156,30 @@ propagator::propagator(const propagator_options& options) : m_impl(std::make_uni
     p.tile_lanes = std::max<std::size_t>(w, (options.tile_lanes + w - 1) / w * w);
     if (p.threads > 1) p.arena = std::make_unique<tbb::task_arena>(int(p.threads));
     p.ephemeris = std::make_unique<detail::body_ephemeris>(options.forces);
+}
+
+void check_in_domain(const swarm_state& state, const std::string& origin) {
+    const double* x = state.data(component::x);
+    const double* y = state.data(component::y);
+    const double* z = state.data(component::z);
+    const double* vx = state.data(component::vx);
+    const double* vy = state.data(component::vy);
+    const double* vz = state.data(component::vz);
+    const double r2_clear = 0.999999 * (max_distance * max_distance);
+    const double v2_clear = 0.999999 * (max_speed * max_speed);
+    for (std::size_t i = 0; i < state.size(); ++i) {
+        // Well inside, nearly every lane: nothing more to look at (~1 ns).
+        if (x[i] * x[i] + y[i] * y[i] + z[i] * z[i] <= r2_clear &&
+            vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i] <= v2_clear)
+            continue;
+        if (state.status(i) != lane_status::ok) continue;
+        const double values[] = {x[i], y[i], z[i], vx[i], vy[i], vz[i]};
+        bool finite = true;
+        for (const double value : values) finite = finite && std::isfinite(value);
+        if (!finite) continue;  // the kernels mark it nonfinite
+        if (const auto issue = detail::check_domain(x[i], y[i], z[i], vx[i], vy[i], vz[i]))
+            throw input_error(origin + ": lane " + std::to_string(i) + ": " + issue->message);
+    }
 }
 
 propagator::~propagator() = default;

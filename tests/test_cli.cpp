@@ -366,6 +366,7 @@ TEST_CASE("cli: refusals name the real problem in a few words", "[cli]") {
     const auto args = propagate_args("bad.csv", "out.csv");
     const std::string long_id(200000, 'd');
     const double just_below = std::nextafter(constants::earth_mean_radius, 0.0);
+    const std::string good = good_header + good_rows;
     const std::vector<refusal> cases = {
         {"a long duplicate id is cut",
          good_header + long_id + ",7000000,0,0,0,7546,0\n" + long_id + ",7100000,0,0,0,7490,0\n",
@@ -395,6 +396,19 @@ TEST_CASE("cli: refusals name the real problem in a few words", "[cli]") {
          utf16le(good_header + good_rows),
          args,
          {"bad.csv: the file is UTF-16 text", "UTF-8"}},
+        {"a position of 1e200 m",
+         good + "far,1e200,0,0,0,7546,0\n",
+         args,
+         {"bad.csv:4: object 'far': columns x,y,z: |r| = 1e+200 m is beyond the model's domain, |r| <= 3e9 "
+          "m"}},
+        {"a speed of 1e150 m/s",
+         good + "fast,7000000,0,0,0,1e150,0\n",
+         args,
+         {"bad.csv:4: object 'fast': columns vx,vy,vz: |v| = 1e+150 m/s", "|v| <= 1e5 m/s"}},
+        {"a hair beyond 3e9 m",
+         good + "edge,3000000000.0000005,0,0,0,100,0\n",
+         args,
+         {"bad.csv:4", "|r| = 3000000000.0000005 m"}},
     };
     const fs::path dir = scratch_dir("refusals");
     check_refusals(dir, cases);
@@ -407,9 +421,16 @@ TEST_CASE("cli: refusals name the real problem in a few words", "[cli]") {
     const std::size_t from = message.find("|r| = ") + 6;
     CHECK(message.substr(from, message.find(" m <") - from) != "6371008.8");
 
-    SECTION("text with a few odd bytes is still text") {
-        // ISO 8859-1 ids (not UTF-8), a tab and an ESC in a column name:
-        // read as before, not called binary.
+    {
+        // The bounds of the domain are inside it.
+        write_text(dir / "edge.csv", good_header + "far,3e9,0,0,0,100,0\nfast,7000000,0,0,0,-1e5,0\n");
+        const run_result r = run_cli(dir, propagate_args("edge.csv", "out.csv"));
+        INFO(r.err);
+        CHECK(r.exit_code == 0);
+    }
+    {
+        // Text with a few odd bytes is still text: ISO 8859-1 ids (not
+        // UTF-8), a tab and an ESC in a column name are read as before.
         write_text(dir / "latin1.csv",
                    "id,x,y,z,vx,vy,vz,no\x1bte\tx\n"
                    "capteur-\xE9t\xE9,7000000,0,0,0,7546,0,1\n"

@@ -71,6 +71,15 @@ SWARMPROP_API object_table read_objects_csv(const std::filesystem::path& path);
 // file name in messages.
 SWARMPROP_API object_table parse_objects_csv(std::string_view text, std::string_view source_name);
 
+// The CLI's rule for its input (README, "Domain"): throws input_error, e.g.
+//   objects.csv:17: object 'deb-9': columns x,y,z: |r| = 1e+200 m is beyond
+//   the model's domain, |r| <= 3e9 m (twice the Earth's Hill radius)
+// for the first object with status ok whose |r| > max_distance or
+// |v| > max_speed (swarmprop/propagator.hpp), lines from
+// table.source_lines. read_objects_csv does not apply it (it reads any
+// finite values: a file may hold states for other uses).
+SWARMPROP_API void check_objects_in_domain(const object_table& table, std::string_view source_name);
+
 // An additional numeric output column: one value per object, in lane order.
 struct named_column {
     std::string name;

@@ -35,6 +35,28 @@ inline constexpr unsigned max_threads = 4096;
 // a double (duration / step may even overflow to infinity): the grid breaks.
 inline constexpr double max_steps = 9007199254740992.0;
 
+// The domain the model serves (README, "Domain"): objects on geocentric
+// trajectories. The CLI refuses input beyond it (check_objects_in_domain,
+// swarmprop/io.hpp); the library propagates whatever it is given (a lane
+// that overflows is marked nonfinite), and check_in_domain below is there for
+// a program that wants the CLI's rule.
+// Distance from the Earth's centre, m: twice the Earth's Hill radius
+// a (mu_earth / (3 mu_sun))^(1/3) = 1.4966e9 m (a = 1 au; where the Sun-Earth
+// L1 and L2 points lie; no orbit bound to the Earth reaches beyond it), so
+// that trajectories that cross it (departures, fly-bys from its edge) stay in.
+inline constexpr double max_distance = 3e9;
+// Speed relative to the Earth's centre, m/s: above 72.8 km/s, the fastest a
+// body bound to the Sun can meet the Earth (solar escape speed at 1 au,
+// 42.1 km/s, plus the Earth's 29.8 km/s head-on, with the Earth's escape
+// speed 11.19 km/s added in quadrature: the meteors' upper limit), and 8.9
+// times that escape speed at the surface.
+inline constexpr double max_speed = 1e5;
+
+// Throws input_error, "origin: lane i: |r| = ... m is beyond the model's
+// domain ...", for the first lane with status ok and finite r and v whose
+// |r| > max_distance or |v| > max_speed.
+SWARMPROP_API void check_in_domain(const swarm_state& state, const std::string& origin);
+
 struct propagator_options {
     method_id method = method_id::rk4;
     force_model forces{};

@@ -262,6 +262,8 @@ int run_propagate(arguments args) {
     // large file first.
     const propagator engine(request.options);
     object_table table = read_objects_csv(request.input);
+    // 1e200 m would propagate to `ok`: nonsense, refused before any step.
+    check_objects_in_domain(table, request.input.string());
 
     const auto start = std::chrono::steady_clock::now();
     const propagation_summary summary = engine.propagate(table.state, 0.0, request.duration, request.step);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "attitude_checks.hpp"
+#include "domain_checks.hpp"
 #include "io/csv_records.hpp"
 #include "io/message_text.hpp"
 #include "io/object_columns.hpp"
@@ -304,6 +305,20 @@ private:
 };
 
 }  // namespace
+
+void check_objects_in_domain(const object_table& table, std::string_view source_name) {
+    const swarm_state& s = table.state;
+    for (std::size_t i = 0; i < table.ids.size(); ++i) {
+        if (s.status(i) != lane_status::ok) continue;
+        const auto issue = detail::check_domain(s.data(component::x)[i], s.data(component::y)[i],
+                                                s.data(component::z)[i], s.data(component::vx)[i],
+                                                s.data(component::vy)[i], s.data(component::vz)[i]);
+        if (!issue) continue;
+        const std::string line = i < table.source_lines.size() ? std::to_string(table.source_lines[i]) : "?";
+        throw input_error(std::string(source_name) + ":" + line + ": object " + named(table.ids[i]) +
+                          ": columns " + issue->columns + ": " + issue->message);
+    }
+}
 
 object_table parse_objects_csv(std::string_view text, std::string_view source_name) {
     return object_parser(source_name).parse(text);
