@@ -115,11 +115,14 @@ inline std::size_t store_batch(const lane_arrays& la, const std::size_t* lane,
 }
 
 // After a step: a lane whose new state (r1, v1) is not finite or lies inside
-// the central body keeps its old state, gets a status code and stops.
+// the central body, or that met it inside the step (`crossed`,
+// impact_events.hpp), keeps its old state, gets a status code and stops.
 template <class V>
 inline void accept_step(batch_state<V>& b, const vec3<V>& r1, const vec3<V>& v1,
-                        const step_block& block) noexcept {
-    retire_unhealthy(b, check_state(r1, v1, block));
+                        const typename lane_ops<V>::mask& crossed, const step_block& block) noexcept {
+    lane_health<V> health = check_state(r1, v1, block);
+    health.outside = health.outside && !crossed;
+    retire_unhealthy(b, health);
     b.r = select3(b.alive, r1, b.r);
     b.v = select3(b.alive, v1, b.v);
 }
@@ -129,8 +132,9 @@ inline void accept_step(batch_state<V>& b, const vec3<V>& r1, const vec3<V>& v1,
 template <class V, class AttStep>
 inline void accept_coupled_step(batch_state<V>& b, attitude_tile<AttStep, V>& at, const vec3<V>& r1,
                                 const vec3<V>& v1, const quat<V>& q1, const vec3<V>& w1,
-                                const step_block& block) noexcept {
+                                const typename lane_ops<V>::mask& crossed, const step_block& block) noexcept {
     lane_health<V> health = check_state(r1, v1, block);
+    health.outside = health.outside && !crossed;
     health.finite = health.finite && (attitude_finite(q1, w1) || !at.a.has);
     retire_unhealthy(b, health);
     b.r = select3(b.alive, r1, b.r);

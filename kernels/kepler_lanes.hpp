@@ -9,8 +9,12 @@
 //   f = 1 - chi^2 c2 / r0,  g = dt - chi^3 c3 / sqrt(mu),
 //   fdot = -sqrt(mu) chi c1 / (r r0),  gdot = 1 - chi^2 c2 / r.
 // The root is found with Laguerre's method (Conway 1986, Celest. Mech. 39,
-// 199), kept inside a bracket that every evaluation of the monotone F narrows
-// (bisection when a step leaves it), so it converges from any start. A lane
+// 199), kept inside a bracket that every evaluation of the monotone F narrows,
+// with the safeguard of Press et al.'s rtsafe (Numerical Recipes, 3rd ed.,
+// sec. 9.4): a step that leaves the bracket, or is longer than half the step
+// before last (the iteration is not converging fast: Laguerre creeping down
+// the exponential F of a fast hyperbola from far above, one e-folding per
+// step), is replaced by bisection, so it converges from any start. A lane
 // that starts from a close guess (the short-arc series of encke.hpp, relative
 // error ~(n dt)^4) takes Halley's update first instead: also cubically
 // convergent, without Laguerre's square root, whose use is the global
@@ -34,10 +38,10 @@ struct kepler_start {
     const vec3<V>& r0() const noexcept { return *position; }
     const vec3<V>& v0() const noexcept { return *velocity; }
     V r0_norm;
-    V inv_r0;       // 1 / r0
-    V sigma0;       // r0.v0 / sqrt(mu)
-    V v0_sq;        // |v0|^2
-    V alpha;        // 2/r0 - v0^2/mu = 1/a (negative for hyperbolas)
+    V inv_r0;  // 1 / r0
+    V sigma0;  // r0.v0 / sqrt(mu)
+    V v0_sq;   // |v0|^2
+    V alpha;   // 2/r0 - v0^2/mu = 1/a (negative for hyperbolas)
     V one_minus_alpha_r0;
     double sqrt_mu, inv_sqrt_mu;
     double mu_over_4_pi_sq;  // mu / (4 pi^2): (n / (2 pi))^2 = mu alpha^3 / (4 pi^2)
@@ -54,7 +58,8 @@ struct kepler_mu {
 
 // Fills k in place (a tile's array element: no copy of the struct).
 template <class V>
-inline void set_kepler_start(kepler_start<V>& k, const vec3<V>& r0, const vec3<V>& v0, const kepler_mu& m) noexcept {
+inline void set_kepler_start(kepler_start<V>& k, const vec3<V>& r0, const vec3<V>& v0,
+                             const kepler_mu& m) noexcept {
     using L = lane_ops<V>;
     k.position = &r0;
     k.velocity = &v0;
@@ -127,7 +132,22 @@ struct kepler_state {
     V chi;  // the universal anomaly reached
 };
 
-inline constexpr int kepler_max_iterations = 60;
+// Enough for the slowest case the safeguard allows (bisection from a bracket
+// opened by doubling: ~60 halvings and doublings between 1 and 1e18, with
+// a Laguerre step between each); lanes converge in 1-4 updates otherwise.
+inline constexpr int kepler_max_iterations = 200;
+
+// A distance no solution reaches (m; F' = r is the distance at chi): the
+// model's domain starts within 3e9 m at below 1e5 m/s. Beyond it a chi is
+// only a bound on the root (kepler_iterate).
+inline constexpr double kepler_far_radius = 1e150;
+
+// The consistency check of a finished solve (kepler_finish): Kepler's
+// equation F(chi) = 0 holds to this fraction of the sum of its terms' sizes,
+// and the end state has the start's energy, |alpha(end) - alpha| to this
+// fraction of 2/r0 + v0^2/mu. A converged lane is ~1e-16 from both (rounding
+// alone); a lane beyond them is not a solution and fails as non-finite.
+inline constexpr double kepler_consistency = 1e-10;
 
 // A lane stops when its update (Laguerre's or Halley's) is at most this
 // fraction of chi: both converge cubically, so the updated chi is then exact to rounding,
@@ -140,9 +160,10 @@ inline constexpr double kepler_last_update = 1e-7;
 // dependency chains are independent, like the stages in tile_runner.hpp).
 template <class V>
 struct kepler_search {
-    V dt;            // with whole revolutions dropped
-    V scaled_dt;     // sqrt(mu) dt
-    V chi, lo, hi;   // iterate and bracket (set by the first update that needs it)
+    V dt;                           // with whole revolutions dropped
+    V scaled_dt;                    // sqrt(mu) dt
+    V chi, lo, hi;                  // iterate and bracket (set by the first update that needs it)
+    V last_step, step_before_last;  // the safeguard's: chi updates taken (set when the bracket is)
     typename lane_ops<V>::mask running;
     typename lane_ops<V>::mask halley;  // lanes whose first update is Halley's (from a close guess)
     universal_functions<V> last;        // at the final chi of each stopped lane (set by the first update)
@@ -155,7 +176,8 @@ struct kepler_search {
 // lanes whose chi0 is the short-arc series (their first update is Halley's).
 template <class V>
 inline void kepler_begin(kepler_search<V>& s, const kepler_start<V>& k, const V& dt, const V& chi0,
-                         const typename lane_ops<V>::mask& active, const typename lane_ops<V>::mask& close) noexcept {
+                         const typename lane_ops<V>::mask& active,
+                         const typename lane_ops<V>::mask& close) noexcept {
     using L = lane_ops<V>;
     s.dt = dt;
     s.scaled_dt = V(k.sqrt_mu) * s.dt;
@@ -195,7 +217,12 @@ inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexce
         step = laguerre();
     }
     V next = s.chi - step;
-    const auto done = s.running && (L::abs(step) <= V(kepler_last_update) * L::abs(s.chi));
+    // Far beyond the root (r = F' past kepler_far_radius) Laguerre's r^2 and
+    // F F'' overflow, and its update can come out zero (inf in the root):
+    // no sign of convergence. Such a chi only bounds the root, like an F that
+    // overflowed itself.
+    const auto finite_f = L::abs(f) < inf && r < V(kepler_far_radius);
+    const auto done = s.running && finite_f && (L::abs(step) <= V(kepler_last_update) * L::abs(s.chi));
     // Carry the functions from chi to next = chi + d, d = -step (Taylor,
     // second order; written with step: the same products, signs folded).
     const V half_d2 = V(0.5) * step * step;
@@ -220,24 +247,36 @@ inline bool kepler_iterate(const kepler_start<V>& k, kepler_search<V>& s) noexce
         // F(0) = -sqrt(mu) dt: chi has the sign of dt. Bracket [lo, hi].
         s.lo = L::select(s.dt >= V(0.0), V(0.0), -inf);
         s.hi = L::select(s.dt >= V(0.0), inf, V(0.0));
+        s.last_step = inf;
+        s.step_before_last = inf;
     }
-    s.lo = L::select(s.running && f < V(0.0), L::max(s.lo, s.chi), s.lo);
-    s.hi = L::select(s.running && f > V(0.0), L::select(s.hi < s.chi, s.hi, s.chi), s.hi);
-    // Outside the bracket (or not finite): bisect, or expand an open side.
-    // (The ends count as inside: a step below half an ulp returns chi itself.)
+    // F increases with chi. A non-finite F (the hyperbolic U's overflowing far
+    // beyond the root, possibly to inf - inf), or one past kepler_far_radius,
+    // means chi went too far out on its own side of zero, the side of dt.
+    const auto above = (finite_f && f > V(0.0)) || (!finite_f && s.chi > V(0.0));
+    const auto below = (finite_f && f < V(0.0)) || (!finite_f && s.chi < V(0.0));
+    s.lo = L::select(s.running && below, L::max(s.lo, s.chi), s.lo);
+    s.hi = L::select(s.running && above, L::select(s.hi < s.chi, s.hi, s.chi), s.hi);
+    // Outside the bracket (or not finite), or not converging fast: bisect, or
+    // expand an open side. (The ends count as inside: a step below half an
+    // ulp returns chi itself.)
     const auto inside = (next >= s.lo) && (next <= s.hi);
+    const auto fast = L::abs(step) <= V(0.5) * L::abs(s.step_before_last);
     const V bisect = L::select(s.lo == -inf, V(2.0) * s.hi - V(1.0),
                                L::select(s.hi == inf, V(2.0) * s.lo + V(1.0), V(0.5) * (s.lo + s.hi)));
-    next = L::select(inside || done, next, bisect);
+    next = L::select((inside && fast && finite_f) || done, next, bisect);
+    s.step_before_last = L::select(s.running, s.last_step, s.step_before_last);
+    s.last_step = L::select(s.running, next - s.chi, s.last_step);
     s.chi = L::select(s.running, next, s.chi);
     s.running = s.running && !done;
     return L::any(s.running);
 }
 
 // The state at the search's final chi, written to r and v (a tile's arrays:
-// no copy), and its distance (lanes that never stopped within
-// kepler_max_iterations get a NaN position and fail as non-finite; their
-// velocity and distance are garbage, unused).
+// no copy), and its distance. Lanes that never stopped within
+// kepler_max_iterations, or whose result fails the consistency check
+// (kepler_consistency), get a NaN position and fail as non-finite: never a
+// state that is not a solution. Their velocity and distance are garbage, unused.
 template <class V>
 struct kepler_end {
     V r_norm, inv_r;
@@ -249,9 +288,14 @@ inline kepler_end<V> kepler_finish(const kepler_start<V>& k, const kepler_search
                                    vec3<V>& v) noexcept {
     using L = lane_ops<V>;
     const universal_functions<V>& u = s.last;
-    const V failed = L::select(s.running, V(std::numeric_limits<double>::quiet_NaN()), V(1.0));
+    // Kepler's equation at the final chi, against the size of its terms
+    // (a lane still running, or any NaN, fails the comparison).
+    const V r0_u1 = k.r0_norm * u.u1, sigma0_u2 = k.sigma0 * u.u2;
+    const V residual = L::abs((r0_u1 + sigma0_u2) + (u.u3 - s.scaled_dt));
+    const V size = (L::abs(r0_u1) + L::abs(sigma0_u2)) + (L::abs(u.u3) + L::abs(s.scaled_dt));
+    auto solved = !s.running && residual <= V(kepler_consistency) * size;
     // f = 1 - U2/r0, g = dt - U3/sqrt(mu), fdot = -sqrt(mu) U1/(r r0), gdot = 1 - U2/r.
-    const V f = L::fma(-u.u2, k.inv_r0, V(1.0)) * failed;
+    const V f = L::fma(-u.u2, k.inv_r0, V(1.0));
     const V g = L::fma(-u.u3, V(k.inv_sqrt_mu), s.dt);
     kepler_end<V> out;
     out.r_norm = L::fma(k.r0_norm, u.u0, L::fma(k.sigma0, u.u1, u.u2));
@@ -261,8 +305,14 @@ inline kepler_end<V> kepler_finish(const kepler_start<V>& k, const kepler_search
         const V fdot = (V(-k.sqrt_mu) * u.u1) * (k.inv_r0 * out.inv_r);
         const V gdot = L::fma(-u.u2, out.inv_r, V(1.0));
         v = fma3(fdot, k.r0(), gdot * k.v0());
+        // The energy of the end state is the start's: 2/r - v^2/mu = alpha.
+        const V inv_mu = V(k.inv_sqrt_mu * k.inv_sqrt_mu);
+        const V alpha_end = L::fma(V(2.0), out.inv_r, -norm2(v) * inv_mu);
+        const V energy_size = L::fma(V(2.0), k.inv_r0, k.v0_sq * inv_mu);
+        solved = solved && L::abs(alpha_end - k.alpha) <= V(kepler_consistency) * energy_size;
     }
-    r = fma3(f, k.r0(), g * k.v0());
+    const V failed = L::select(solved, V(1.0), V(std::numeric_limits<double>::quiet_NaN()));
+    r = fma3(f * failed, k.r0(), g * k.v0());
     return out;
 }
 

@@ -4,8 +4,8 @@
 
 #include <cstddef>
 
-#include "swarmprop/methods.hpp"
 #include "swarmprop/lane_status.hpp"
+#include "swarmprop/methods.hpp"
 
 namespace swarmprop::kernels {
 
@@ -42,6 +42,7 @@ struct lane_arrays {
     const double* ay0;
     const double* az0;
     double* stabilised_steps;  // steps taken in stabilised (Encke) mode, counted up
+    double* event_time;        // when a lane that stopped with impact met the surface (s), else untouched
     lane_status* status;
     // The rotational state; all null when the state has no attitude arrays
     // (then the attitude kernels are not called).
@@ -57,12 +58,24 @@ struct step_block {
     const stage_bodies* stages;  // n_steps * evaluations_per_step, step-major
     const double* h;             // step lengths, n_steps
     std::size_t n_steps;
-    double mu_central;           // m^3/s^2
-    double impact_radius_sq;     // m^2: a lane closer than this has hit the body
+    double mu_central;        // m^3/s^2
+    double impact_radius_sq;  // m^2: a lane closer than this has hit the body
     stabilise_mode_code stabilise;
     double stabilise_threshold;  // fraction of an orbit per step beyond which a lane is stabilised
     bool gravity_gradient;       // attitude lanes feel the gravity-gradient torque
+    const double* t;             // start time of each step, n_steps (s): the impacts' event times
+    double impact_radius;        // m, sqrt(impact_radius_sq)
 };
+
+// The time, within [0, h] (h of either sign), at which the two-body conic of
+// the state (r, v) first comes down to `radius` from above: 0 for a state
+// already at or inside it, NaN when the conic does not reach it within h.
+// Defined in the library (src/surface_crossing.cpp), in scalar code with
+// libm: called per lane only for the rare lanes whose conic's periapsis lies
+// below the surface (and for those that stop with impact), so the kernels of
+// every ISA call the same function with the same arguments.
+double surface_crossing_time(const double (&r)[3], const double (&v)[3], double mu, double radius,
+                             double h) noexcept;
 
 // Advances lanes [begin, end) (multiples of the batch width) through the block.
 // Returns how many lanes left status ok. Never throws.
@@ -70,7 +83,7 @@ using block_kernel = std::size_t (*)(const lane_arrays& lanes, std::size_t begin
                                      const step_block& block) noexcept;
 
 struct kernel_table {
-    std::size_t batch_lanes;  // SIMD width in doubles
+    std::size_t batch_lanes;                               // SIMD width in doubles
     block_kernel run[method_count][max_third_bodies + 1];  // [method][third-body count]
     // The same with the rotational state advanced too (SPEC section 5), for
     // states with attitude arrays; batches without an attitude lane skip it.

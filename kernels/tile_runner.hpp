@@ -9,6 +9,7 @@
 #include "batch_state.hpp"
 #include "encke.hpp"
 #include "force_models.hpp"
+#include "impact_events.hpp"
 #include "method_steps.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
@@ -191,6 +192,9 @@ public:
         for (std::size_t t = 0; t < m_batches; ++t) {
             batch_state<V>& b = m_batch[t];
             any_alive = load_batch(m_lanes, lanes_of(t), m_block, b) || any_alive;
+            // Lanes that arrive inside the central body met it at the start.
+            if (L::any(b.code == V(double(lane_status::impact))))
+                record_event_times(t, b.code == V(double(lane_status::impact)), m_block.t[0], 0.0);
             if constexpr (with_attitude) {
                 const auto finite = load_attitude(m_lanes.attitude, lanes_of(t), m_attitude[t].a);
                 retire_unhealthy(b, lane_health<V>{finite, finite || !finite});
@@ -212,6 +216,9 @@ public:
                                 m_block.stages + n * E};
         if (n == 0 || (!fused && m_block.h[n] != m_block.h[n - 1]))
             for (std::size_t t = 0; t < m_batches; ++t) m_batch[t].h_a0 = in.h * m_batch[t].a0;
+        if constexpr (!deferred_checks)
+            for (std::size_t t = 0; t < m_batches; ++t)
+                m_step_min_r2[t] = V(std::numeric_limits<double>::infinity());
         if constexpr (stabilising) choose_modes(in);
         static_for<E>([&](auto j) {
             constexpr std::size_t J = decltype(j)::value;
@@ -275,6 +282,43 @@ public:
 private:
     const std::size_t* lanes_of(std::size_t t) const noexcept { return m_lane + t * W; }
 
+    // A Cowell stage's |r|^2: the step's samples of the trajectory (only its
+    // Cowell lanes': a stabilised lane's Cowell arithmetic, in a batch of
+    // both modes, is not its trajectory). Only stages within the step count:
+    // the compositions' drifts of SY6 and SY8 overshoot its end (partial sums
+    // of their coefficients beyond 1), to positions the trajectory reaches
+    // in a later step, if at all.
+    template <std::size_t J>
+    void note_cowell_sample(std::size_t t, const V& r2) noexcept {
+        if constexpr (stage_fractions<M>[J] < 0.0 || stage_fractions<M>[J] > 1.0) return;
+        V& closest = deferred_checks ? m_closest_r2[t] : m_step_min_r2[t];
+        if constexpr (stabilising)
+            closest = L::select(m_batch[t].alive && !m_stabilised[t], L::min(closest, r2), closest);
+        else
+            closest = L::min(closest, r2);
+    }
+
+    // The event times of the lanes of batch t that just stopped with impact
+    // in the step [t_start, t_start + h] (h = 0: at load, the event is at the
+    // start), written to the arrays at once (a tile that checks every step
+    // is always stored). Their state is frozen at the step start; the event
+    // is the conic's crossing within the step, or the step's end where the
+    // conic does not cross (a perturbed lane, a stage sample below the surface).
+    void record_event_times(std::size_t t, const mask& lanes, double t_start, double h) noexcept {
+        const batch_state<V>& b = m_batch[t];
+        V offset(0.0);
+        if (h != 0.0) {
+            const V times = crossing_times(b.r, b.v, lanes, h, m_block.mu_central, m_block.impact_radius);
+            offset = L::select(times == times, times, V(h));
+        }
+        alignas(64) double flag[W], event[W];
+        L::store(flag, L::select(lanes, V(1.0), V(0.0)));
+        L::store(event, V(t_start) + offset);
+        const std::size_t* lane = lanes_of(t);
+        for (std::size_t l = 0; l < W; ++l)
+            if (flag[l] != 0.0) m_lanes.event_time[lane[l]] = event[l];
+    }
+
     // Per batch: which lanes are stabilised this step, and their reference
     // orbits (the reference orbit's start is also what the decision needs).
     void choose_modes(const step_inputs<V>& in) noexcept {
@@ -291,6 +335,18 @@ private:
                 m_start_other[t], m_start_other_known[t]);
             m_any_stabilised[t] = L::any(m_stabilised[t]);
             m_any_cowell[t] = L::any(b.alive && !m_stabilised[t]);
+            // Stabilised lanes whose conic comes down to the surface within
+            // the step (impact_events.hpp).
+            m_crossing[t] = mask(false);
+            if (m_any_stabilised[t]) {
+                const auto low =
+                    m_stabilised[t] && periapsis_below(m_start[t], m_block.mu_central, m_block.impact_radius);
+                if (L::any(low)) {
+                    const V times = crossing_times(b.r, b.v, low, m_block.h[in.n], m_block.mu_central,
+                                                   m_block.impact_radius);
+                    m_crossing[t] = times == times;
+                }
+            }
             // No stage work for a batch whose live lanes are all stabilised and
             // pure Kepler: its step is its reference's end point alone.
             m_stage_work = m_stage_work | m_any_cowell[t] | (m_any_stabilised[t] & !m_pure_kepler[t]);
@@ -312,6 +368,7 @@ private:
             Step::template stage<J>(b.r, b.v, in.h, force, m_cowell[t]);
             position = force.last_position;
             position_r5 = force.last_r5;
+            note_cowell_sample<J>(t, force.last_r2);
         }
         if constexpr (stabilising) {
             if (m_any_stabilised[t] && !m_pure_kepler[t]) {
@@ -364,6 +421,8 @@ private:
             }
             if constexpr (deferred_checks) {
                 if (!start_r2_reused || !next_step) m_closest_r2[t] = L::min(m_closest_r2[t], norm2(r1));
+                if constexpr (stabilising)
+                    m_closest_r2[t] = L::select(m_crossing[t], V(0.0), m_closest_r2[t]);
                 b.r = r1;
                 b.v = v1;
                 if constexpr (with_attitude) {
@@ -382,12 +441,21 @@ private:
                         cowell_force<NB, V> force{b.a0, bodies_next, m_block.mu_central, b.h_a0,
                                                   minus_mu_h_next};
                         Step::template stage<0>(b.r, b.v, h_next, force, m_cowell[t]);
-                        if constexpr (start_r2_reused)
-                            m_closest_r2[t] = L::min(m_closest_r2[t], force.last_r2);
-                        if constexpr (E > 1) Step::template stage<1>(b.r, b.v, h_next, force, m_cowell[t]);
+                        // (The step's own samples: with start_r2_reused, stage
+                        // 0 is at r1 and this is also the check of r1.)
+                        note_cowell_sample<0>(t, force.last_r2);
+                        if constexpr (E > 1) {
+                            Step::template stage<1>(b.r, b.v, h_next, force, m_cowell[t]);
+                            note_cowell_sample<1>(t, force.last_r2);
+                        }
                     }
                 }
             } else {
+                // Lanes that met the surface inside the step: a stage sample
+                // below it (Cowell), or the conic's crossing (stabilised).
+                mask crossed = m_step_min_r2[t] < V(m_block.impact_radius_sq);
+                if constexpr (stabilising) crossed = crossed || m_crossing[t];
+                const mask was_alive = b.alive;
                 bool accepted = false;
                 if constexpr (with_attitude) {
                     attitude_tile<AttStep, V>& at = m_attitude[t];
@@ -395,11 +463,13 @@ private:
                         quat<V> q1;
                         vec3<V> w1;
                         AttStep::finish(at.a, in.h, at.s, q1, w1);
-                        accept_coupled_step(b, at, r1, v1, q1, w1, m_block);
+                        accept_coupled_step(b, at, r1, v1, q1, w1, crossed, m_block);
                         accepted = true;
                     }
                 }
-                if (!accepted) accept_step(b, r1, v1, m_block);
+                if (!accepted) accept_step(b, r1, v1, crossed, m_block);
+                const mask impacted = was_alive && !b.alive && b.code == V(double(lane_status::impact));
+                if (L::any(impacted)) record_event_times(t, impacted, m_block.t[n], m_block.h[n]);
             }
             if constexpr (stabilising)
                 b.stabilised = L::select(m_stabilised[t] && b.alive, b.stabilised + V(1.0), b.stabilised);
@@ -430,7 +500,9 @@ private:
     // every K_j would be +-0 and the result is the reference's end point either way.
     bool m_pure_kepler[T];
     attitude_tile<AttStep, V> m_attitude[T];
-    V m_closest_r2[T];  // deferred checks: the smallest |r1|^2 of the block so far
+    V m_closest_r2[T];   // deferred checks: the smallest |r1|^2 (and stage sample) of the block so far
+    V m_step_min_r2[T];  // checks every step: the smallest Cowell stage sample of this step
+    mask m_crossing[T];  // stabilised lanes whose conic crosses the surface in this step
 };
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

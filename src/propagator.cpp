@@ -75,14 +75,15 @@ void check_attitude_lanes(const swarm_state& state, const char* origin) {
     std::array<double, attitude_component_count> v{};
     for (std::size_t i = 0; i < state.size(); ++i) {
         if (state.status(i) != lane_status::ok || !state.has_attitude(i)) continue;
-        for (int c = 0; c < attitude_component_count; ++c) v[c] = state.data(static_cast<attitude_component>(c))[i];
+        for (int c = 0; c < attitude_component_count; ++c)
+            v[c] = state.data(static_cast<attitude_component>(c))[i];
         // Non-finite values are the kernels' to mark (status nonfinite), as for r and v.
         bool finite = true;
         for (const double x : v) finite = finite && std::isfinite(x);
         if (!finite) continue;
         if (const auto issue = detail::check_attitude(v))
-            throw input_error(std::string(origin) + ": lane " + std::to_string(i) + ": " + issue->column + ": " +
-                              issue->message);
+            throw input_error(std::string(origin) + ": lane " + std::to_string(i) + ": " + issue->column +
+                              ": " + issue->message);
     }
 }
 
@@ -112,9 +113,12 @@ stabilise_mode parse_stabilise_mode(const std::string& text, const std::string& 
 
 const char* stabilise_mode_name(stabilise_mode mode) noexcept {
     switch (mode) {
-        case stabilise_mode::off: return "off";
-        case stabilise_mode::automatic: return "auto";
-        case stabilise_mode::always: return "always";
+        case stabilise_mode::off:
+            return "off";
+        case stabilise_mode::automatic:
+            return "auto";
+        case stabilise_mode::always:
+            return "always";
     }
     return "?";
 }
@@ -143,14 +147,15 @@ propagator::propagator(const propagator_options& options) : m_impl(std::make_uni
         throw input_error("propagator_options.method: not a method of the registry");
     p.table = &detail::kernels_for(p.chosen_isa);
     if (!(options.stabilise_threshold > 0.0) || !std::isfinite(options.stabilise_threshold))
-        throw input_error("propagator_options.stabilise_threshold = " + number_text(options.stabilise_threshold) +
-                          ": must be finite and > 0 (a fraction of an orbit per step)");
+        throw input_error(
+            "propagator_options.stabilise_threshold = " + number_text(options.stabilise_threshold) +
+            ": must be finite and > 0 (a fraction of an orbit per step)");
     if (static_cast<int>(options.stabilise) < 0 || static_cast<int>(options.stabilise) > 2)
         throw input_error("propagator_options.stabilise: not a stabilisation mode");
     p.fractions = detail::evaluation_times(options.method);
     if (options.threads > max_threads)
-        throw input_error("propagator_options.threads = " + std::to_string(options.threads) +
-                          ": more than " + std::to_string(max_threads) + " threads");
+        throw input_error("propagator_options.threads = " + std::to_string(options.threads) + ": more than " +
+                          std::to_string(max_threads) + " threads");
     p.threads = options.threads == 0 ? unsigned(tbb::info::default_concurrency()) : options.threads;
     const std::size_t w = swarm_state::lane_padding;
     p.tile_lanes = std::max<std::size_t>(w, (options.tile_lanes + w - 1) / w * w);
@@ -186,8 +191,12 @@ propagator::~propagator() = default;
 propagator::propagator(propagator&&) noexcept = default;
 propagator& propagator::operator=(propagator&&) noexcept = default;
 
-const propagator_options& propagator::options() const noexcept { return m_impl->options; }
-isa propagator::kernel_isa() const noexcept { return m_impl->chosen_isa; }
+const propagator_options& propagator::options() const noexcept {
+    return m_impl->options;
+}
+isa propagator::kernel_isa() const noexcept {
+    return m_impl->chosen_isa;
+}
 unsigned propagator::thread_count() const noexcept {
     // An arena of more threads than TBB allows the process runs with the
     // allowed number (TBB warns once and ignores the rest of the request).
@@ -208,12 +217,19 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
                                                   : table->run[static_cast<int>(options.method)][nb];
     const std::size_t evals = fractions.size();
 
-    kernels::lane_arrays lanes{state.data(component::x),   state.data(component::y),
-                               state.data(component::z),   state.data(component::vx),
-                               state.data(component::vy),  state.data(component::vz),
-                               state.data(component::ax0), state.data(component::ay0),
-                               state.data(component::az0), state.data(component::stabilised_steps),
-                               state.status_data(),            attitude_views(state)};
+    kernels::lane_arrays lanes{state.data(component::x),
+                               state.data(component::y),
+                               state.data(component::z),
+                               state.data(component::vx),
+                               state.data(component::vy),
+                               state.data(component::vz),
+                               state.data(component::ax0),
+                               state.data(component::ay0),
+                               state.data(component::az0),
+                               state.data(component::stabilised_steps),
+                               state.data(component::event_time),
+                               state.status_data(),
+                               attitude_views(state)};
     const std::size_t padded = state.padded_size();
     const std::size_t tiles = (padded + tile_lanes - 1) / tile_lanes;
 
@@ -221,8 +237,9 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     // block of unused, zeroed stage data serves every block).
     const std::size_t step_bytes = evals * sizeof(kernels::stage_bodies);
     const std::size_t chunk_steps =
-        nb == 0 ? max_chunk_steps
-                : std::max<std::size_t>(1, chunk_stage_bytes / step_bytes / steps_per_block) * steps_per_block;
+        nb == 0
+            ? max_chunk_steps
+            : std::max<std::size_t>(1, chunk_stage_bytes / step_bytes / steps_per_block) * steps_per_block;
     const std::size_t chunk = std::min(count, chunk_steps);
     const std::size_t chunk_blocks = (chunk + steps_per_block - 1) / steps_per_block;
 
@@ -230,9 +247,11 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     // call once a call of this size has run.
     thread_local std::vector<kernels::stage_bodies> stages;
     thread_local std::vector<double> h;
+    thread_local std::vector<double> t_start;
     thread_local std::vector<kernels::step_block> blocks;
     stages.resize((nb == 0 ? steps_per_block : chunk_blocks * steps_per_block) * evals);
     h.resize(chunk);
+    t_start.resize(chunk);
     blocks.resize(chunk_blocks);
     std::atomic<std::size_t> failed{0};
 
@@ -240,20 +259,26 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
         const std::size_t n = std::min(chunk, count - first);
         for (std::size_t k = 0; k < n; ++k) {
             h[k] = h_of(first + k);
-            if (nb == 0) continue;
             const double t = t_of(first + k);
+            t_start[k] = t;
+            if (nb == 0) continue;
             for (std::size_t e = 0; e < evals; ++e)
-                stages[k * evals + e] = detail::stage_bodies_at(options.forces, *ephemeris, t + fractions[e] * h[k]);
+                stages[k * evals + e] =
+                    detail::stage_bodies_at(options.forces, *ephemeris, t + fractions[e] * h[k]);
         }
         const std::size_t n_blocks = (n + steps_per_block - 1) / steps_per_block;
         for (std::size_t b = 0; b < n_blocks; ++b) {
             const std::size_t k0 = b * steps_per_block;
-            blocks[b] = kernels::step_block{stages.data() + (nb == 0 ? 0 : k0 * evals), h.data() + k0,
-                                            std::min(steps_per_block, n - k0), constants::mu_earth,
+            blocks[b] = kernels::step_block{stages.data() + (nb == 0 ? 0 : k0 * evals),
+                                            h.data() + k0,
+                                            std::min(steps_per_block, n - k0),
+                                            constants::mu_earth,
                                             constants::earth_mean_radius * constants::earth_mean_radius,
                                             static_cast<kernels::stabilise_mode_code>(options.stabilise),
                                             options.stabilise_threshold,
-                                            options.gravity_gradient};
+                                            options.gravity_gradient,
+                                            t_start.data() + k0,
+                                            constants::earth_mean_radius};
         }
         // Each tile runs all blocks of the chunk; its lanes stay in L2 between
         // blocks. (A pointer, not the thread_local: inside a lambda run by a
@@ -285,11 +310,11 @@ propagation_summary propagator::step(swarm_state& state, double t, double h) con
         throw input_error("step: step h = " + number_text(h) + " must be finite and non-zero");
     check_time_span(m_impl->options.forces, t, t + h, "step");
     check_attitude_lanes(state, "step");
-    return m_impl->run(state, 1, [t](std::size_t) { return t; }, [h](std::size_t) { return h; });
+    return m_impl->run(
+        state, 1, [t](std::size_t) { return t; }, [h](std::size_t) { return h; });
 }
 
-propagation_summary propagator::propagate(swarm_state& state, double t0, double duration,
-                                          double step) const {
+propagation_summary propagator::propagate(swarm_state& state, double t0, double duration, double step) const {
     if (!std::isfinite(t0)) throw input_error("propagate: start time " + number_text(t0) + " is not finite");
     if (!std::isfinite(step) || step <= 0.0)
         throw input_error("propagate: step " + number_text(step) + " s must be finite and > 0");

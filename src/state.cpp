@@ -1,12 +1,13 @@
 #include "swarmprop/state.hpp"
 
 #include <algorithm>
-#include <cstdlib>
-#include <cmath>
-#include <cstring>
-#include <string>
 #include <array>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
 #include <new>
+#include <string>
 
 #include "attitude_checks.hpp"
 #include "swarmprop/errors.hpp"
@@ -15,22 +16,27 @@ namespace swarmprop {
 
 const char* lane_status_name(lane_status s) noexcept {
     switch (s) {
-        case lane_status::ok: return "ok";
-        case lane_status::nonfinite: return "nonfinite";
-        case lane_status::impact: return "impact";
-        case lane_status::padding: return "padding";
+        case lane_status::ok:
+            return "ok";
+        case lane_status::nonfinite:
+            return "nonfinite";
+        case lane_status::impact:
+            return "impact";
+        case lane_status::padding:
+            return "padding";
     }
     return "unknown";
 }
 
 namespace {
 
-std::size_t round_up(std::size_t n, std::size_t m) { return (n + m - 1) / m * m; }
+std::size_t round_up(std::size_t n, std::size_t m) {
+    return (n + m - 1) / m * m;
+}
 
 void* aligned_bytes(std::size_t bytes) {
     if (bytes == 0) return nullptr;
-    void* p = std::aligned_alloc(swarm_state::alignment_bytes,
-                                 round_up(bytes, swarm_state::alignment_bytes));
+    void* p = std::aligned_alloc(swarm_state::alignment_bytes, round_up(bytes, swarm_state::alignment_bytes));
     if (p == nullptr) throw std::bad_alloc();
     return p;
 }
@@ -40,9 +46,15 @@ void* aligned_bytes(std::size_t bytes) {
 constexpr double pad_radius = 7.0e6;
 constexpr double pad_speed = 7546.05;
 
+// "No event" compares equal to itself (unlike NaN), so that states compare
+// component by component as before.
+constexpr double no_event = std::numeric_limits<double>::infinity();
+
 }  // namespace
 
-swarm_state::swarm_state(std::size_t lanes) { allocate(lanes); }
+swarm_state::swarm_state(std::size_t lanes) {
+    allocate(lanes);
+}
 
 swarm_state::swarm_state(const swarm_state& other) {
     allocate(other.m_size);
@@ -102,6 +114,7 @@ void swarm_state::allocate(std::size_t lanes) {
     }
     if (padded > 0) {
         std::fill_n(data, component_count * padded, 0.0);
+        std::fill_n(data + int(component::event_time) * padded, padded, no_event);
         std::fill_n(status, padded, lane_status::ok);
     }
     std::free(m_data);
@@ -118,6 +131,7 @@ void swarm_state::allocate(std::size_t lanes) {
 void swarm_state::fill_padding() noexcept {
     for (std::size_t i = m_size; i < m_padded; ++i) {
         for (int c = 0; c < component_count; ++c) m_data[c * m_padded + i] = 0.0;
+        data(component::event_time)[i] = no_event;
         data(component::x)[i] = pad_radius;
         data(component::vy)[i] = pad_speed;
         m_status[i] = lane_status::padding;
@@ -178,9 +192,11 @@ void swarm_state::set_attitude(std::size_t i, const rigid_body_state& b) {
                                                    b.torque.y(),
                                                    b.torque.z(),
                                                    b.damping};
-    if (i >= m_size) throw input_error("set_attitude: lane " + std::to_string(i) + " of " + std::to_string(m_size));
+    if (i >= m_size)
+        throw input_error("set_attitude: lane " + std::to_string(i) + " of " + std::to_string(m_size));
     if (const auto issue = detail::check_attitude(v)) {
-        throw input_error("set_attitude(lane " + std::to_string(i) + "): " + issue->column + ": " + issue->message);
+        throw input_error("set_attitude(lane " + std::to_string(i) + "): " + issue->column + ": " +
+                          issue->message);
     }
     const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
     for (int c = 0; c < 4; ++c) v[c] /= norm;
@@ -188,7 +204,9 @@ void swarm_state::set_attitude(std::size_t i, const rigid_body_state& b) {
     for (int c = 0; c < attitude_component_count; ++c) m_attitude[c * m_padded + i] = v[c];
 }
 
-void swarm_state::clear_attitude(std::size_t i) noexcept { fill_no_attitude(i, i + 1); }
+void swarm_state::clear_attitude(std::size_t i) noexcept {
+    fill_no_attitude(i, i + 1);
+}
 
 void swarm_state::resize(std::size_t lanes) {
     swarm_state next(lanes);
@@ -232,6 +250,7 @@ void swarm_state::set_lane(std::size_t i, const Eigen::Vector3d& r, const Eigen:
     set_position(i, r);
     set_velocity(i, v);
     m_status[i] = lane_status::ok;
+    data(component::event_time)[i] = no_event;
 }
 
 std::size_t swarm_state::bytes() const noexcept {

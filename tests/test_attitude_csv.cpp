@@ -39,10 +39,10 @@ TEST_CASE("csv: attitude columns read back bit-identical, plain objects stay pla
     std::vector<std::string> ids;
     for (std::size_t i = 0; i < s.size(); ++i) ids.push_back("o" + std::to_string(i));
     const std::string text = format_objects_csv(ids, s);
-    CHECK(text.starts_with("id,x,y,z,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz,I1,I2,I3,tx,ty,tz,damping,stabilised_steps,status\n"));
+    CHECK(text.starts_with("id,x,y,z,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz,I1,I2,I3,tx,ty,tz,damping,stabilised_steps,status,t_event\n"));
     const object_table back = parse_objects_csv(text, "round.csv");
     REQUIRE(back.state.has_attitude_arrays());
-    CHECK(back.ignored_columns == std::vector<std::string>{"stabilised_steps", "status"});
+    CHECK(back.ignored_columns == std::vector<std::string>{"stabilised_steps", "status", "t_event"});
     for (std::size_t i = 0; i < s.size(); ++i) {
         REQUIRE(back.state.has_attitude(i) == s.has_attitude(i));
         if (!s.has_attitude(i)) continue;

@@ -719,11 +719,12 @@ TEST_CASE("cli: the summary and objects that fail during the run", "[cli]") {
 
     const std::vector<std::string> rows = lines_of(read_text(dir / "out.csv"));
     REQUIRE(rows.size() == 3);
-    CHECK(rows[0] == "id,x,y,z,vx,vy,vz,stabilised_steps,status");
+    CHECK(rows[0] == "id,x,y,z,vx,vy,vz,stabilised_steps,status,t_event");
     CHECK(rows[1].starts_with("sat-1,"));
-    CHECK(rows[1].ends_with(",ok"));
+    CHECK(rows[1].ends_with(",ok,"));
     CHECK(rows[2].starts_with("faller,"));
-    CHECK(rows[2].ends_with(",impact"));
+    CHECK_THAT(rows[2], Contains(",impact,"));
+    CHECK(!rows[2].ends_with(",impact,"));  // with its event time
 }
 
 TEST_CASE("cli: the summary escapes control bytes of the file's names", "[cli]") {
@@ -853,23 +854,23 @@ TEST_CASE("cli: stabilisation options and the stabilised_steps column", "[cli][e
         CHECK_THAT(summary_value(r.out, "stabilised"), Contains("1 objects"));
         const std::vector<std::string> rows = lines_of(read_text(dir / "out.csv"));
         REQUIRE(rows.size() == 3);
-        CHECK(rows[1].ends_with(",60,ok"));
-        CHECK(rows[2].ends_with(",0,ok"));
+        CHECK(rows[1].ends_with(",60,ok,"));
+        CHECK(rows[2].ends_with(",0,ok,"));
     }
     SECTION("off and always") {
         run_result r = run_cli(dir, with(base, "--stabilise", "off"));
         REQUIRE(r.exit_code == 0);
         std::vector<std::string> rows = lines_of(read_text(dir / "out.csv"));
-        CHECK(rows[1].ends_with(",0,ok"));
+        CHECK(rows[1].ends_with(",0,ok,"));
         r = run_cli(dir, with(base, "--stabilise", "always"));
         REQUIRE(r.exit_code == 0);
         rows = lines_of(read_text(dir / "out.csv"));
-        CHECK(rows[2].ends_with(",60,ok"));
+        CHECK(rows[2].ends_with(",60,ok,"));
     }
     SECTION("a higher threshold keeps LEO on Cowell") {
         const run_result r = run_cli(dir, with(base, "--stabilise-threshold", "0.05"));
         REQUIRE(r.exit_code == 0);
-        CHECK(lines_of(read_text(dir / "out.csv"))[1].ends_with(",0,ok"));
+        CHECK(lines_of(read_text(dir / "out.csv"))[1].ends_with(",0,ok,"));
     }
     SECTION("bad values are refused and write nothing") {
         for (const auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
@@ -919,8 +920,8 @@ TEST_CASE("cli: objects with attitude columns are rotated and written with them"
     }
     const std::vector<std::string> lines = lines_of(out_on);
     REQUIRE(lines.size() == 4);
-    CHECK(lines[0] == "id,x,y,z,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz,I1,I2,I3,tx,ty,tz,damping,stabilised_steps,status");
-    CHECK_THAT(lines[2], Contains(",,,,,,,,,,,,,,,60,ok"));  // sat-2: still no attitude
+    CHECK(lines[0] == "id,x,y,z,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz,I1,I2,I3,tx,ty,tz,damping,stabilised_steps,status,t_event");
+    CHECK_THAT(lines[2], Contains(",,,,,,,,,,,,,,,60,ok,"));  // sat-2: still no attitude
     // The output reads back as input, attitude included.
     const object_table back = parse_objects_csv(out_on, "out.csv");
     CHECK(back.state.has_attitude(0));

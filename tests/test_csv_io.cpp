@@ -126,7 +126,7 @@ TEST_CASE("csv: written values read back bit-identical", "[io]") {
         }
     }
     // `status` is ours, not an input column: the reader reports it as ignored.
-    CHECK(back.ignored_columns == std::vector<std::string>{"stabilised_steps", "status"});
+    CHECK(back.ignored_columns == std::vector<std::string>{"stabilised_steps", "status", "t_event"});
     CHECK(back.source_lines.front() == 2);
     CHECK(temporaries_in(dir).empty());
 }
@@ -138,16 +138,16 @@ TEST_CASE("csv: output layout", "[io]") {
     state.set_status(1, lane_status::impact);
     const std::vector<std::string> ids = {"a", "b,c"};
     const std::string text = format_objects_csv(ids, state);
-    CHECK(text == "id,x,y,z,vx,vy,vz,stabilised_steps,status\n"
-                  "a,7000000,0.10000000000000001,-0,0.33333333333333331,7546,-1e-300,0,ok\n"
-                  "\"b,c\",-8000000,1e+20,4.9406564584124654e-324,0,0,0,0,impact\n");
+    CHECK(text == "id,x,y,z,vx,vy,vz,stabilised_steps,status,t_event\n"
+                  "a,7000000,0.10000000000000001,-0,0.33333333333333331,7546,-1e-300,0,ok,\n"
+                  "\"b,c\",-8000000,1e+20,4.9406564584124654e-324,0,0,0,0,impact,\n");
 
     SECTION("extra columns go before the status") {
         const std::vector<double> mass = {12.5, 0.25};
         const std::vector<named_column> extra = {{"mass", mass}};
         const std::string with_extra = format_objects_csv(ids, state, extra);
-        CHECK(with_extra.starts_with("id,x,y,z,vx,vy,vz,mass,stabilised_steps,status\n"));
-        CHECK_THAT(with_extra, Contains(",-1e-300,12.5,0,ok\n"));
+        CHECK(with_extra.starts_with("id,x,y,z,vx,vy,vz,mass,stabilised_steps,status,t_event\n"));
+        CHECK_THAT(with_extra, Contains(",-1e-300,12.5,0,ok,\n"));
     }
     SECTION("mismatched arguments are refused") {
         const std::vector<std::string> one_id = {"a"};

@@ -91,9 +91,14 @@ struct named_column {
 // renamed over `path`. On any failure the temporary is removed, `path` is left
 // as it was, and the function throws: input_error for arguments that do not fit
 // (sizes, an unusable path), std::runtime_error for a failing write.
+// Columns: id, x..vz, the attitude columns (states with attitude arrays), the
+// extra columns, stabilised_steps, status, t_event: event_time - time_origin
+// (the CLI passes the run's start: seconds after it), empty for lanes without
+// an event.
 SWARMPROP_API void write_objects_csv(const std::filesystem::path& path,
                                      std::span<const std::string> ids, const swarm_state& state,
-                                     std::span<const named_column> extra_columns = {});
+                                     std::span<const named_column> extra_columns = {},
+                                     double time_origin = 0.0);
 
 // What remove_unfinished_outputs() did.
 struct unfinished_outputs {
@@ -113,6 +118,7 @@ SWARMPROP_API unfinished_outputs remove_unfinished_outputs() noexcept;
 // The text write_objects_csv would write, for callers that send it elsewhere.
 SWARMPROP_API std::string format_objects_csv(std::span<const std::string> ids,
                                              const swarm_state& state,
-                                             std::span<const named_column> extra_columns = {});
+                                             std::span<const named_column> extra_columns = {},
+                                             double time_origin = 0.0);
 
 }  // namespace swarmprop

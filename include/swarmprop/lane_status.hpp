@@ -23,8 +23,11 @@ SWARMPROP_API const char* lane_status_name(lane_status s) noexcept;
 // The per-lane arrays. `a0` is the constant extra acceleration of SPEC section 1.
 // `stabilised_steps` counts the steps a lane took in stabilised (Encke) mode;
 // the propagator adds to it (a double: exact up to 2^53, the step limit).
-enum class component : int { x, y, z, vx, vy, vz, ax0, ay0, az0, stabilised_steps };
-inline constexpr int component_count = 10;
+// `event_time`: for a lane that stopped with status impact, the time (on the
+// propagator's time axis, seconds since the epoch) at which it met the
+// surface, refined inside the step; +infinity (never) for every other lane.
+enum class component : int { x, y, z, vx, vy, vz, ax0, ay0, az0, stabilised_steps, event_time };
+inline constexpr int component_count = 11;
 
 // The optional per-lane rotational state (SPEC section 5): orientation q
 // (unit quaternion, scalar first, body to inertial), angular velocity w in the

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -36,7 +37,8 @@ constexpr option_spec propagate_options[] = {
      "qw,qx,qy,qz,wx,wy,wz,I1,I2,I3 [tx,ty,tz,damping]",
      true},
     {"output", "OUT.csv",
-     "final states (id,x,y,z,vx,vy,vz[,attitude],stabilised_steps,status); replaced atomically", true},
+     "final states (id,x,y,z,vx,vy,vz[,attitude],stabilised_steps,status,t_event); replaced atomically",
+     true},
     {"method", "NAME", "integration method; `swarmprop methods` lists them", true},
     {"step", "SECONDS", "step length, > 0", true},
     {"duration", "SECONDS", "time to propagate, > 0; a remainder shortens the last step", true},
@@ -119,7 +121,8 @@ propagate_request parse_request(const parsed_options& options) {
     }
     if (const auto isa_text = options.value("isa")) {
         const std::optional<isa> which = parse_isa(*isa_text);
-        if (!which) throw usage_error("--isa \"" + *isa_text + "\": unknown ISA; valid: " + valid_isa_names());
+        if (!which)
+            throw usage_error("--isa \"" + *isa_text + "\": unknown ISA; valid: " + valid_isa_names());
         require_isa(*which, "--isa");
         request.options.kernel_isa = *which;
     }
@@ -197,7 +200,8 @@ void print_summary(const propagate_request& request, const object_table& table, 
                               " s, duration " + format("%.17g", request.duration) + " s)");
     std::string stabilisation = stabilise_mode_name(request.options.stabilise);
     if (request.options.stabilise == stabilise_mode::automatic)
-        stabilisation += " (threshold " + format("%.6g", request.options.stabilise_threshold) + " of an orbit)";
+        stabilisation +=
+            " (threshold " + format("%.6g", request.options.stabilise_threshold) + " of an orbit)";
     summary_line("stabilisation", stabilisation);
     const auto counts = table.state.values(component::stabilised_steps);
     std::size_t stabilised_objects = 0;
@@ -206,9 +210,10 @@ void print_summary(const propagate_request& request, const object_table& table, 
         stabilised_objects += c > 0.0;
         stabilised_steps += c;
     }
-    summary_line("stabilised", std::to_string(stabilised_objects) + " objects, " +
-                                   format("%.4g", object_steps > 0.0 ? 100.0 * stabilised_steps / object_steps : 0.0) +
-                                   "% of object-steps");
+    summary_line("stabilised",
+                 std::to_string(stabilised_objects) + " objects, " +
+                     format("%.4g", object_steps > 0.0 ? 100.0 * stabilised_steps / object_steps : 0.0) +
+                     "% of object-steps");
     summary_line("wall time", format("%.3f", wall_seconds) + " s");
     summary_line("object-steps/s", wall_seconds > 0.0 ? format("%.4g", object_steps / wall_seconds) : "-");
 
@@ -220,7 +225,10 @@ void print_summary(const propagate_request& request, const object_table& table, 
         if (s == lane_status::ok) continue;
         if (++failed <= max_examples) {
             examples += "  " + detail::abridged(table.ids[i]) + " (input line " +
-                        std::to_string(table.source_lines[i]) + "): " + lane_status_name(s) + "\n";
+                        std::to_string(table.source_lines[i]) + "): " + lane_status_name(s);
+            const double event = table.state.data(component::event_time)[i];
+            if (std::isfinite(event)) examples += format(" at t = %.6g s", event);
+            examples += "\n";
         }
     }
     summary_line("failed objects", std::to_string(failed));
@@ -229,9 +237,10 @@ void print_summary(const propagate_request& request, const object_table& table, 
     if (failed != summary.lanes_failed) {
         // Both count lanes that left `ok`; a difference means the library's
         // bookkeeping and the statuses disagree, worth a visible note.
-        std::fprintf(stderr,
-                     "swarmprop propagate: note: the propagator reported %zu failed lanes, %zu have a non-ok status\n",
-                     summary.lanes_failed, failed);
+        std::fprintf(
+            stderr,
+            "swarmprop propagate: note: the propagator reported %zu failed lanes, %zu have a non-ok status\n",
+            summary.lanes_failed, failed);
     }
     summary_line("output", request.output.string());
 }
@@ -241,20 +250,22 @@ void print_summary(const propagate_request& request, const object_table& table, 
 int run_propagate(arguments args) {
     const parsed_options options = parse_options(args, propagate_options);
     if (options.help_requested()) {
-        std::fputs(format_help("swarmprop propagate --input IN.csv --output OUT.csv --method NAME --step S "
-                               "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
-                               "       [--stabilise auto|off|always] [--stabilise-threshold X] [--gravity-gradient on|off]",
-                               "Propagates every object of IN.csv from the epoch over D seconds in steps of S\n"
-                               "seconds and writes the final states to OUT.csv in input order. Objects with\n"
-                               "attitude columns have their orientation and angular velocity advanced with the\n"
-                               "orbit by the same method (SPEC section 5). Objects that fail\n"
-                               "(impact, non-finite state) are frozen at their last good state and written with\n"
-                               "their status. Exit status: 0 on success (also with failed objects), 2 for a bad\n"
-                               "command line or input file, 1 when writing fails; on any error OUT.csv is not\n"
-                               "created and an existing one is left as it was.",
-                               propagate_options)
-                       .c_str(),
-                   stdout);
+        std::fputs(
+            format_help(
+                "swarmprop propagate --input IN.csv --output OUT.csv --method NAME --step S "
+                "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
+                "       [--stabilise auto|off|always] [--stabilise-threshold X] [--gravity-gradient on|off]",
+                "Propagates every object of IN.csv from the epoch over D seconds in steps of S\n"
+                "seconds and writes the final states to OUT.csv in input order. Objects with\n"
+                "attitude columns have their orientation and angular velocity advanced with the\n"
+                "orbit by the same method (SPEC section 5). Objects that fail\n"
+                "(impact, non-finite state) are frozen at their last good state and written with\n"
+                "their status. Exit status: 0 on success (also with failed objects), 2 for a bad\n"
+                "command line or input file, 1 when writing fails; on any error OUT.csv is not\n"
+                "created and an existing one is left as it was.",
+                propagate_options)
+                .c_str(),
+            stdout);
         return exit_ok;
     }
     const propagate_request request = parse_request(options);

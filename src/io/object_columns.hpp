@@ -38,5 +38,7 @@ inline constexpr std::array<std::string_view, 7> written_state_columns{
     "id", "x", "y", "z", "vx", "vy", "vz"};
 inline constexpr std::string_view stabilised_steps_column_name = "stabilised_steps";
 inline constexpr std::string_view status_column_name = "status";
+// Last: the event time of a lane that stopped with impact, empty for the others.
+inline constexpr std::string_view event_time_column_name = "t_event";
 
 }  // namespace swarmprop::detail

@@ -1,5 +1,6 @@
 // write_objects_csv / format_objects_csv: the CSV object writer.
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <unordered_set>
@@ -32,6 +33,7 @@ void check_arguments(std::span<const std::string> ids, const swarm_state& state,
     for (const std::string_view name : detail::written_state_columns) names.emplace(name);
     names.emplace(detail::status_column_name);
     names.emplace(detail::stabilised_steps_column_name);
+    names.emplace(detail::event_time_column_name);
     if (state.has_attitude_arrays()) {
         for (const std::string_view name : detail::attitude_column_names) names.emplace(name);
     }
@@ -49,9 +51,11 @@ void check_arguments(std::span<const std::string> ids, const swarm_state& state,
     // The reader takes one line per record, so a line break inside an id would
     // produce a file that cannot be read back.
     for (std::size_t i = 0; i < ids.size(); ++i) {
-        if (ids[i].empty()) throw input_error("write_objects_csv: object " + std::to_string(i) + " has an empty id");
+        if (ids[i].empty())
+            throw input_error("write_objects_csv: object " + std::to_string(i) + " has an empty id");
         if (ids[i].find_first_of("\r\n") != std::string::npos) {
-            throw input_error("write_objects_csv: the id of object " + std::to_string(i) + " contains a line break");
+            throw input_error("write_objects_csv: the id of object " + std::to_string(i) +
+                              " contains a line break");
         }
     }
 }
@@ -66,7 +70,7 @@ void append_count(std::string& buffer, double count) {
 // Produces the text in pieces; `sink(std::string_view)` receives each piece.
 template <class Sink>
 void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state,
-                      std::span<const named_column> extra_columns, Sink&& sink) {
+                      std::span<const named_column> extra_columns, double time_origin, Sink&& sink) {
     std::string buffer;
     buffer.reserve(flush_bytes + 4096);
     for (std::size_t c = 0; c < detail::written_state_columns.size(); ++c) {
@@ -88,6 +92,8 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
     buffer.append(detail::stabilised_steps_column_name);
     buffer.push_back(',');
     buffer.append(detail::status_column_name);
+    buffer.push_back(',');
+    buffer.append(detail::event_time_column_name);
     buffer.push_back('\n');
 
     for (std::size_t lane = 0; lane < ids.size(); ++lane) {
@@ -112,6 +118,9 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
         append_count(buffer, state.data(component::stabilised_steps)[lane]);
         buffer.push_back(',');
         buffer.append(lane_status_name(state.status(lane)));
+        buffer.push_back(',');
+        const double event = state.data(component::event_time)[lane];
+        if (std::isfinite(event)) detail::append_double(buffer, event - time_origin);
         buffer.push_back('\n');
         if (buffer.size() >= flush_bytes) {
             sink(std::string_view(buffer));
@@ -124,18 +133,21 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
 }  // namespace
 
 std::string format_objects_csv(std::span<const std::string> ids, const swarm_state& state,
-                               std::span<const named_column> extra_columns) {
+                               std::span<const named_column> extra_columns, double time_origin) {
     check_arguments(ids, state, extra_columns);
     std::string text;
-    emit_objects_csv(ids, state, extra_columns, [&](std::string_view piece) { text.append(piece); });
+    emit_objects_csv(ids, state, extra_columns, time_origin,
+                     [&](std::string_view piece) { text.append(piece); });
     return text;
 }
 
 void write_objects_csv(const std::filesystem::path& path, std::span<const std::string> ids,
-                       const swarm_state& state, std::span<const named_column> extra_columns) {
+                       const swarm_state& state, std::span<const named_column> extra_columns,
+                       double time_origin) {
     check_arguments(ids, state, extra_columns);
     detail::atomic_file file(path);
-    emit_objects_csv(ids, state, extra_columns, [&](std::string_view piece) { file.write(piece); });
+    emit_objects_csv(ids, state, extra_columns, time_origin,
+                     [&](std::string_view piece) { file.write(piece); });
     file.commit();
 }
 
