@@ -288,17 +288,14 @@ propagation_summary propagator::step(swarm_state& state, double t, double h) con
     return m_impl->run(state, 1, [t](std::size_t) { return t; }, [h](std::size_t) { return h; });
 }
 
-propagation_summary propagator::propagate(swarm_state& state, double t0, double duration,
-                                          double step) const {
-    if (!std::isfinite(t0)) throw input_error("propagate: start time " + number_text(t0) + " is not finite");
+std::size_t grid_steps(double duration, double step) {
     if (!std::isfinite(step) || step <= 0.0)
         throw input_error("propagate: step " + number_text(step) + " s must be finite and > 0");
     if (!std::isfinite(duration) || duration <= 0.0)
         throw input_error("propagate: duration " + number_text(duration) + " s must be finite and > 0");
     // Whole steps, plus a shortened last one when the duration is not a
     // multiple of the step. A remainder below 1e-9 steps is rounding noise of
-    // duration/step, not a step of its own. Step k starts at t0 + k*step
-    // (not accumulated), and the last one ends exactly at t0 + duration.
+    // duration/step, not a step of its own.
     const double ratio = duration / step;
     if (!(ratio <= max_steps))
         throw input_error("propagate: duration " + number_text(duration) + " s in steps of " +
@@ -309,12 +306,33 @@ propagation_summary propagator::propagate(swarm_state& state, double t0, double 
     const double remainder = std::fma(-double(count), step, duration);
     if (remainder > 1e-9 * step) ++count;
     if (count == 0) count = 1;
+    return count;
+}
+
+propagation_summary propagator::propagate(swarm_state& state, double t0, double duration,
+                                          double step) const {
+    if (!std::isfinite(t0)) throw input_error("propagate: start time " + number_text(t0) + " is not finite");
+    return propagate_steps(state, t0, duration, step, 0, grid_steps(duration, step));
+}
+
+propagation_summary propagator::propagate_steps(swarm_state& state, double t0, double duration, double step,
+                                                std::size_t first, std::size_t last) const {
+    if (!std::isfinite(t0)) throw input_error("propagate: start time " + number_text(t0) + " is not finite");
+    const std::size_t count = grid_steps(duration, step);
+    if (first >= last || last > count)
+        throw input_error("propagate_steps: steps " + std::to_string(first) + " .. " + std::to_string(last) +
+                          " (exclusive) are not a non-empty part of the grid's " + std::to_string(count) +
+                          " steps");
+    // Every time from the grid's own start t0 (never from `first`), so that a
+    // run taken in parts computes the very same step times, stage times and
+    // ephemeris values as one call.
     const double t_end = t0 + duration;
-    check_time_span(m_impl->options.forces, t0, t_end, "propagate");
-    check_attitude_lanes(state, "propagate");
     auto t_of = [=](std::size_t k) { return t0 + double(k) * step; };
     auto h_of = [=](std::size_t k) { return k + 1 == count ? t_end - t_of(k) : step; };
-    return m_impl->run(state, count, t_of, h_of);
+    check_time_span(m_impl->options.forces, t_of(first), last == count ? t_end : t_of(last), "propagate");
+    check_attitude_lanes(state, "propagate");
+    return m_impl->run(state, last - first, [=](std::size_t k) { return t_of(first + k); },
+                       [=](std::size_t k) { return h_of(first + k); });
 }
 
 }  // namespace swarmprop

@@ -75,6 +75,12 @@ struct propagator_options {
     bool gravity_gradient = true;
 };
 
+// Steps of the grid propagate(state, t0, duration, step) takes: the whole
+// steps, plus a shortened last one when the remainder is more than 1e-9 of a
+// step; at least one. Throws input_error for a step or duration that is not
+// finite and > 0, or more than max_steps steps.
+SWARMPROP_API std::size_t grid_steps(double duration, double step);
+
 struct propagation_summary {
     std::size_t steps = 0;             // steps taken (the last may be shortened)
     std::size_t lanes_failed = 0;      // lanes that left status ok during the call
@@ -111,6 +117,18 @@ public:
     // land exactly on t0 + duration.
     propagation_summary propagate(swarm_state& state, double t0, double duration,
                                   double step) const;
+
+    // Steps first .. last-1 of the grid of propagate(state, t0, duration, step)
+    // (grid_steps(duration, step) steps; step k starts at t0 + k * step, the
+    // last ends at t0 + duration), for a run taken in parts: the parts
+    // [0, a), [a, b), ..., [z, grid_steps) give the lanes the same bits as one
+    // propagate() call, so a program may stop after any step, keep the state
+    // (every array of swarm_state, statuses and stabilised_steps included)
+    // and go on later, even in another process (checkpoint and resume).
+    // Throws input_error as propagate() does, and for first >= last or
+    // last > grid_steps(duration, step).
+    propagation_summary propagate_steps(swarm_state& state, double t0, double duration, double step,
+                                        std::size_t first, std::size_t last) const;
 
 private:
     struct impl;
