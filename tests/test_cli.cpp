@@ -27,6 +27,7 @@
 
 #include <tbb/global_control.h>
 
+#include "cli_process.hpp"
 #include "population.hpp"
 #include "scratch_files.hpp"
 #include "swarmprop/constants.hpp"
@@ -35,8 +36,6 @@
 #include "swarmprop/kepler.hpp"
 #include "swarmprop/methods.hpp"
 #include "swarmprop/propagator.hpp"
-
-extern char** environ;
 
 using namespace swarmprop;
 using Catch::Matchers::Contains;
@@ -55,95 +54,14 @@ void write_text(const fs::path& path, const std::string& text) {
     test::write_file_bytes(path, text);
 }
 
-struct run_result {
-    int exit_code = -1;  // -1: killed by a signal
-    int signal = 0;      // the signal that killed it; 0: it exited
-    std::string out;
-    std::string err;
-};
-
-// How start_cli spawns the CLI, beyond the defaults of run_cli.
-struct spawn_settings {
-    // The child starts with SIGINT, SIGTERM, SIGHUP and SIGXFSZ at their
-    // default action and no signal blocked, as from an interactive shell,
-    // whatever this process does with them (a test runner under nohup,
-    // file_size_limit's SIG_IGN).
-    bool default_signals = false;
-    // Where its stdout goes instead of a capture file (run_result::out empty).
-    std::string stdout_path;
-};
-
-struct cli_process {
-    pid_t pid = 0;
-    fs::path out_file;  // empty: stdout not captured
-    fs::path err_file;
-};
-
-// Starts the CLI with `args` in `dir` (stdout and stderr captured in files
-// there). posix_spawn rather than system(): no shell, so no quoting issues.
-cli_process start_cli(const fs::path& dir, const std::vector<std::string>& args,
-                      const spawn_settings& settings = {}) {
-    cli_process process;
-    process.out_file = settings.stdout_path.empty() ? dir / "cli.stdout" : fs::path();
-    process.err_file = dir / "cli.stderr";
-    std::vector<std::string> storage = {SWARMPROP_CLI_PATH};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& s : storage) argv.push_back(s.data());
-    argv.push_back(nullptr);
-
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    const std::string out_path =
-        settings.stdout_path.empty() ? process.out_file.string() : settings.stdout_path;
-    posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, process.err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
-    posix_spawnattr_t attributes;
-    posix_spawnattr_init(&attributes);
-    if (settings.default_signals) {
-        sigset_t defaults, none;
-        sigemptyset(&defaults);
-        for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) sigaddset(&defaults, sig);
-        sigemptyset(&none);
-        posix_spawnattr_setsigdefault(&attributes, &defaults);
-        posix_spawnattr_setsigmask(&attributes, &none);
-        posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
-    }
-    const std::string cwd = fs::current_path().string();
-    // Relative paths in `args` are relative to `dir`: change there for the
-    // spawn only (posix_spawn_file_actions_addchdir_np is glibc-only).
-    fs::current_path(dir);
-    const int spawned = posix_spawn(&process.pid, argv[0], &actions, &attributes, argv.data(), environ);
-    fs::current_path(cwd);
-    posix_spawnattr_destroy(&attributes);
-    posix_spawn_file_actions_destroy(&actions);
-    REQUIRE(spawned == 0);
-    return process;
-}
-
-// Waits for the process and collects what it wrote.
-run_result finish_cli(const cli_process& process) {
-    int status = 0;
-    REQUIRE(waitpid(process.pid, &status, 0) == process.pid);
-    run_result result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-    if (!process.out_file.empty()) {
-        result.out = read_text(process.out_file);
-        fs::remove(process.out_file);
-    }
-    result.err = read_text(process.err_file);
-    fs::remove(process.err_file);
-    return result;
-}
-
-// Runs the CLI with `args` in `dir` to its end.
-run_result run_cli(const fs::path& dir, const std::vector<std::string>& args,
-                   const spawn_settings& settings = {}) {
-    return finish_cli(start_cli(dir, args, settings));
-}
+using test::cli_process;
+using test::finish_cli;
+using test::has_ended;
+using test::has_temporary;
+using test::run_cli;
+using test::run_result;
+using test::spawn_settings;
+using test::start_cli;
 
 std::string number(double value) {
     char text[32];
@@ -521,22 +439,6 @@ TEST_CASE("cli: a file-size limit fails the write with exit 1 instead of killing
     CHECK(leftovers(dir) == std::vector<std::string>{"in.csv"});
 }
 
-namespace {
-
-// Whether `dir` holds a temporary of the output `name` (".NAME.tmp-PID-N").
-bool has_temporary(const fs::path& dir, const std::string& name) {
-    for (const auto& entry : fs::directory_iterator(dir))
-        if (entry.path().filename().string().starts_with("." + name + ".tmp-")) return true;
-    return false;
-}
-
-// Whether the process has ended (without reaping it).
-bool has_ended(pid_t pid) {
-    siginfo_t info{};
-    return waitid(P_PID, id_t(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid;
-}
-
-}  // namespace
 
 TEST_CASE("cli: an interrupted run removes its temporary and dies of the signal", "[cli][slow]") {
     // 200,000 objects, one two-body step: the run is mostly reading (~18 MB)
