@@ -85,6 +85,8 @@ set_target_properties(swarmprop_cli PROPERTIES OUTPUT_NAME swarmprop
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_options(swarmprop_cli PRIVATE ${SWARMPROP_FP_FLAGS} -Wall -Wextra)
 target_include_directories(swarmprop_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The version a checkpoint snapshot records and a resume must match.
+target_compile_definitions(swarmprop_cli PRIVATE SWARMPROP_VERSION_TEXT="${PROJECT_VERSION}")
 target_link_libraries(swarmprop_cli PRIVATE swarmprop TBB::tbb)
 if(BUILD_SHARED_LIBS)
   set_target_properties(swarmprop_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
