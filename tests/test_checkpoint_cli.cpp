@@ -255,6 +255,17 @@ TEST_CASE("checkpoint: bad checkpoint options are refused before the run", "[cli
     refused({"--checkpoint", "out.csv", "--checkpoint-every", "10"},
             "--checkpoint 'out.csv': is the same file as --output 'out.csv'");
     refused({"--checkpoint", "in.csv", "--checkpoint-every", "10"}, "--checkpoint 'in.csv': is the same file as --input");
+    // The schedule: after the first step ending at or after each multiple
+    // of the interval, at most one per step, none after the last step
+    // (10 steps of 7.3 s).
+    for (const auto& [every, count] : {std::pair{"1", "9"}, std::pair{"14.6", "4"}, std::pair{"100", "0"}}) {
+        const test::run_result r = test::run_cli(
+            dir, plus(run_args("rk4", "auto", "73", "ok.csv"), {"--checkpoint", "ck.bin", "--checkpoint-every", every}));
+        INFO(r.err);
+        CHECK(r.exit_code == 0);
+        CHECK_THAT(r.out, Contains("checkpoints:     " + std::string(count) + " written to ck.bin"));
+    }
+    fs::remove(dir / "ck.bin");
     const test::run_result r = test::run_cli(dir, {"propagate", "--resume", "out.csv", "--output", "out.csv"});
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("--output 'out.csv': is the same file as --resume 'out.csv'"));

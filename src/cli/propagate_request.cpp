@@ -245,7 +245,7 @@ void adopt_snapshot(propagate_request& request, const parsed_options& options, c
     request.options.stabilise = mode;
     request.options.stabilise_threshold = run.stabilise_threshold;
     request.options.gravity_gradient = run.gravity_gradient;
-    require_isa(*parsed_isa, snapshot + " ran on ISA " + run.isa + ", which must go on;");
+    require_isa(*parsed_isa, snapshot + " (made with --isa " + run.isa + ", which a resumed run keeps)");
     request.options.kernel_isa = *parsed_isa;
     if (!options.has("checkpoint-every")) request.checkpoint_every = run.checkpoint_every;
     if (!options.has("checkpoint")) {
