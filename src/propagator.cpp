@@ -75,15 +75,14 @@ void check_attitude_lanes(const swarm_state& state, const char* origin) {
     std::array<double, attitude_component_count> v{};
     for (std::size_t i = 0; i < state.size(); ++i) {
         if (state.status(i) != lane_status::ok || !state.has_attitude(i)) continue;
-        for (int c = 0; c < attitude_component_count; ++c)
-            v[c] = state.data(static_cast<attitude_component>(c))[i];
+        for (int c = 0; c < attitude_component_count; ++c) v[c] = state.data(static_cast<attitude_component>(c))[i];
         // Non-finite values are the kernels' to mark (status nonfinite), as for r and v.
         bool finite = true;
         for (const double x : v) finite = finite && std::isfinite(x);
         if (!finite) continue;
         if (const auto issue = detail::check_attitude(v))
-            throw input_error(std::string(origin) + ": lane " + std::to_string(i) + ": " + issue->column +
-                              ": " + issue->message);
+            throw input_error(std::string(origin) + ": lane " + std::to_string(i) + ": " + issue->column + ": " +
+                              issue->message);
     }
 }
 
@@ -113,12 +112,9 @@ stabilise_mode parse_stabilise_mode(const std::string& text, const std::string& 
 
 const char* stabilise_mode_name(stabilise_mode mode) noexcept {
     switch (mode) {
-        case stabilise_mode::off:
-            return "off";
-        case stabilise_mode::automatic:
-            return "auto";
-        case stabilise_mode::always:
-            return "always";
+        case stabilise_mode::off: return "off";
+        case stabilise_mode::automatic: return "auto";
+        case stabilise_mode::always: return "always";
     }
     return "?";
 }
@@ -147,15 +143,14 @@ propagator::propagator(const propagator_options& options) : m_impl(std::make_uni
         throw input_error("propagator_options.method: not a method of the registry");
     p.table = &detail::kernels_for(p.chosen_isa);
     if (!(options.stabilise_threshold > 0.0) || !std::isfinite(options.stabilise_threshold))
-        throw input_error(
-            "propagator_options.stabilise_threshold = " + number_text(options.stabilise_threshold) +
-            ": must be finite and > 0 (a fraction of an orbit per step)");
+        throw input_error("propagator_options.stabilise_threshold = " + number_text(options.stabilise_threshold) +
+                          ": must be finite and > 0 (a fraction of an orbit per step)");
     if (static_cast<int>(options.stabilise) < 0 || static_cast<int>(options.stabilise) > 2)
         throw input_error("propagator_options.stabilise: not a stabilisation mode");
     p.fractions = detail::evaluation_times(options.method);
     if (options.threads > max_threads)
-        throw input_error("propagator_options.threads = " + std::to_string(options.threads) + ": more than " +
-                          std::to_string(max_threads) + " threads");
+        throw input_error("propagator_options.threads = " + std::to_string(options.threads) +
+                          ": more than " + std::to_string(max_threads) + " threads");
     p.threads = options.threads == 0 ? unsigned(tbb::info::default_concurrency()) : options.threads;
     const std::size_t w = swarm_state::lane_padding;
     p.tile_lanes = std::max<std::size_t>(w, (options.tile_lanes + w - 1) / w * w);
@@ -191,12 +186,8 @@ propagator::~propagator() = default;
 propagator::propagator(propagator&&) noexcept = default;
 propagator& propagator::operator=(propagator&&) noexcept = default;
 
-const propagator_options& propagator::options() const noexcept {
-    return m_impl->options;
-}
-isa propagator::kernel_isa() const noexcept {
-    return m_impl->chosen_isa;
-}
+const propagator_options& propagator::options() const noexcept { return m_impl->options; }
+isa propagator::kernel_isa() const noexcept { return m_impl->chosen_isa; }
 unsigned propagator::thread_count() const noexcept {
     // An arena of more threads than TBB allows the process runs with the
     // allowed number (TBB warns once and ignores the rest of the request).
@@ -217,19 +208,12 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
                                                   : table->run[static_cast<int>(options.method)][nb];
     const std::size_t evals = fractions.size();
 
-    kernels::lane_arrays lanes{state.data(component::x),
-                               state.data(component::y),
-                               state.data(component::z),
-                               state.data(component::vx),
-                               state.data(component::vy),
-                               state.data(component::vz),
-                               state.data(component::ax0),
-                               state.data(component::ay0),
-                               state.data(component::az0),
-                               state.data(component::stabilised_steps),
-                               state.data(component::event_time),
-                               state.status_data(),
-                               attitude_views(state)};
+    kernels::lane_arrays lanes{state.data(component::x),   state.data(component::y),
+                               state.data(component::z),   state.data(component::vx),
+                               state.data(component::vy),  state.data(component::vz),
+                               state.data(component::ax0), state.data(component::ay0),
+                               state.data(component::az0), state.data(component::stabilised_steps),
+                               state.data(component::event_time), state.status_data(),            attitude_views(state)};
     const std::size_t padded = state.padded_size();
     const std::size_t tiles = (padded + tile_lanes - 1) / tile_lanes;
 
@@ -237,9 +221,8 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     // block of unused, zeroed stage data serves every block).
     const std::size_t step_bytes = evals * sizeof(kernels::stage_bodies);
     const std::size_t chunk_steps =
-        nb == 0
-            ? max_chunk_steps
-            : std::max<std::size_t>(1, chunk_stage_bytes / step_bytes / steps_per_block) * steps_per_block;
+        nb == 0 ? max_chunk_steps
+                : std::max<std::size_t>(1, chunk_stage_bytes / step_bytes / steps_per_block) * steps_per_block;
     const std::size_t chunk = std::min(count, chunk_steps);
     const std::size_t chunk_blocks = (chunk + steps_per_block - 1) / steps_per_block;
 
@@ -263,16 +246,13 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
             t_start[k] = t;
             if (nb == 0) continue;
             for (std::size_t e = 0; e < evals; ++e)
-                stages[k * evals + e] =
-                    detail::stage_bodies_at(options.forces, *ephemeris, t + fractions[e] * h[k]);
+                stages[k * evals + e] = detail::stage_bodies_at(options.forces, *ephemeris, t + fractions[e] * h[k]);
         }
         const std::size_t n_blocks = (n + steps_per_block - 1) / steps_per_block;
         for (std::size_t b = 0; b < n_blocks; ++b) {
             const std::size_t k0 = b * steps_per_block;
-            blocks[b] = kernels::step_block{stages.data() + (nb == 0 ? 0 : k0 * evals),
-                                            h.data() + k0,
-                                            std::min(steps_per_block, n - k0),
-                                            constants::mu_earth,
+            blocks[b] = kernels::step_block{stages.data() + (nb == 0 ? 0 : k0 * evals), h.data() + k0,
+                                            std::min(steps_per_block, n - k0), constants::mu_earth,
                                             constants::earth_mean_radius * constants::earth_mean_radius,
                                             static_cast<kernels::stabilise_mode_code>(options.stabilise),
                                             options.stabilise_threshold,
@@ -310,20 +290,17 @@ propagation_summary propagator::step(swarm_state& state, double t, double h) con
         throw input_error("step: step h = " + number_text(h) + " must be finite and non-zero");
     check_time_span(m_impl->options.forces, t, t + h, "step");
     check_attitude_lanes(state, "step");
-    return m_impl->run(
-        state, 1, [t](std::size_t) { return t; }, [h](std::size_t) { return h; });
+    return m_impl->run(state, 1, [t](std::size_t) { return t; }, [h](std::size_t) { return h; });
 }
 
-propagation_summary propagator::propagate(swarm_state& state, double t0, double duration, double step) const {
-    if (!std::isfinite(t0)) throw input_error("propagate: start time " + number_text(t0) + " is not finite");
+std::size_t grid_steps(double duration, double step) {
     if (!std::isfinite(step) || step <= 0.0)
         throw input_error("propagate: step " + number_text(step) + " s must be finite and > 0");
     if (!std::isfinite(duration) || duration <= 0.0)
         throw input_error("propagate: duration " + number_text(duration) + " s must be finite and > 0");
     // Whole steps, plus a shortened last one when the duration is not a
     // multiple of the step. A remainder below 1e-9 steps is rounding noise of
-    // duration/step, not a step of its own. Step k starts at t0 + k*step
-    // (not accumulated), and the last one ends exactly at t0 + duration.
+    // duration/step, not a step of its own.
     const double ratio = duration / step;
     if (!(ratio <= max_steps))
         throw input_error("propagate: duration " + number_text(duration) + " s in steps of " +
@@ -334,12 +311,33 @@ propagation_summary propagator::propagate(swarm_state& state, double t0, double 
     const double remainder = std::fma(-double(count), step, duration);
     if (remainder > 1e-9 * step) ++count;
     if (count == 0) count = 1;
+    return count;
+}
+
+propagation_summary propagator::propagate(swarm_state& state, double t0, double duration,
+                                          double step) const {
+    if (!std::isfinite(t0)) throw input_error("propagate: start time " + number_text(t0) + " is not finite");
+    return propagate_steps(state, t0, duration, step, 0, grid_steps(duration, step));
+}
+
+propagation_summary propagator::propagate_steps(swarm_state& state, double t0, double duration, double step,
+                                                std::size_t first, std::size_t last) const {
+    if (!std::isfinite(t0)) throw input_error("propagate: start time " + number_text(t0) + " is not finite");
+    const std::size_t count = grid_steps(duration, step);
+    if (first >= last || last > count)
+        throw input_error("propagate_steps: steps " + std::to_string(first) + " .. " + std::to_string(last) +
+                          " (exclusive) are not a non-empty part of the grid's " + std::to_string(count) +
+                          " steps");
+    // Every time from the grid's own start t0 (never from `first`), so that a
+    // run taken in parts computes the very same step times, stage times and
+    // ephemeris values as one call.
     const double t_end = t0 + duration;
-    check_time_span(m_impl->options.forces, t0, t_end, "propagate");
-    check_attitude_lanes(state, "propagate");
     auto t_of = [=](std::size_t k) { return t0 + double(k) * step; };
     auto h_of = [=](std::size_t k) { return k + 1 == count ? t_end - t_of(k) : step; };
-    return m_impl->run(state, count, t_of, h_of);
+    check_time_span(m_impl->options.forces, t_of(first), last == count ? t_end : t_of(last), "propagate");
+    check_attitude_lanes(state, "propagate");
+    return m_impl->run(state, last - first, [=](std::size_t k) { return t_of(first + k); },
+                       [=](std::size_t k) { return h_of(first + k); });
 }
 
 }  // namespace swarmprop
