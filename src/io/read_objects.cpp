@@ -1,15 +1,12 @@
 // read_objects_csv / parse_objects_csv: the CSV object reader.
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <unordered_map>
 #include <vector>
 
@@ -18,6 +15,7 @@
 #include "io/csv_records.hpp"
 #include "io/message_text.hpp"
 #include "io/object_columns.hpp"
+#include "io/read_text_file.hpp"
 #include "io/strict_number.hpp"
 #include "swarmprop/constants.hpp"
 #include "swarmprop/errors.hpp"
@@ -325,34 +323,7 @@ object_table parse_objects_csv(std::string_view text, std::string_view source_na
 }
 
 object_table read_objects_csv(const std::filesystem::path& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        throw input_error("cannot read '" + path.string() + "': it is a directory");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        const int error = errno;
-        throw input_error("cannot open '" + path.string() + "': " + std::generic_category().message(error));
-    }
-    // Read with istream::read, which catches a read error of the file buffer
-    // (libstdc++'s throws one, e.g. on EIO) and sets badbit, on every
-    // standard library; errno then tells why (it may be 0 on other systems).
-    std::string text;
-    std::error_code size_ec;
-    const auto size = std::filesystem::file_size(path, size_ec);
-    if (!size_ec) text.reserve(std::size_t(size));
-    errno = 0;
-    char buffer[1 << 16];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-        text.append(buffer, std::size_t(in.gcount()));
-        if (!in) break;
-    }
-    if (in.bad()) {
-        const int error = errno;
-        throw input_error("reading '" + path.string() + "' failed" +
-                          (error != 0 ? ": " + std::generic_category().message(error) : std::string()));
-    }
-    return parse_objects_csv(text, path.string());
+    return parse_objects_csv(detail::read_text_file(path), path.string());
 }
 
 }  // namespace swarmprop
