@@ -21,6 +21,7 @@
 
 #include "ephemeris.hpp"
 #include "kernel_api.hpp"
+#include "node_interpolation.hpp"
 
 namespace swarmprop::detail {
 
@@ -34,16 +35,9 @@ public:
     third_body_positions at(double t_seconds) const;
 
 private:
-    struct node {
-        std::int64_t index = INT64_MIN;  // t = index * node_spacing
-        third_body_positions position{};
-    };
-    const node& node_at(std::int64_t index) const;  // call with m_mutex held
-
     force_model m_model;
     mutable std::mutex m_mutex;
-    mutable std::array<node, 8> m_cache{};  // recently used nodes
-    mutable std::size_t m_next_slot = 0;
+    mutable node_cache<third_body_positions> m_nodes;  // node index k: t = k * node_spacing
 };
 
 // Everything the kernels need at one evaluation time t (seconds after the
