@@ -36,7 +36,8 @@ struct gravity_field {
 // ICGEM format's default when absent); other header lines (free text,
 // modelname, tide_system, errors, ...) are not read. After it: blank lines and
 // `gfc n m C S [sigmaC [sigmaS]]` lines, 0 <= m <= n <= max_degree, each
-// (n, m) once. Numbers may use a Fortran exponent (1.0D-06). Time-variable
+// (n, m) once (checked up to `degree`: the lines beyond it are checked for
+// their numbers only, not kept). Numbers may use a Fortran exponent (1.0D-06). Time-variable
 // lines (gfct, trnd, asin, acos: ICGEM format 2.0) are refused rather than
 // dropped, since dropping them would silently change the static field. Throws
 // input_error "source:line: ..." naming the offending text.
