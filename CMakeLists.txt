@@ -86,8 +86,17 @@ set_target_properties(swarmprop_cli PROPERTIES OUTPUT_NAME swarmprop
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_options(swarmprop_cli PRIVATE ${SWARMPROP_FP_FLAGS} -Wall -Wextra)
 target_include_directories(swarmprop_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
-# The version a checkpoint snapshot records and a resume must match.
+# The version a checkpoint snapshot records and a resume must match: the
+# project version and the identity of the sources (cmake/swarmprop_source_id.cmake,
+# regenerated at every build, so an edited source is a different version).
 target_compile_definitions(swarmprop_cli PRIVATE SWARMPROP_VERSION_TEXT="${PROJECT_VERSION}")
+add_custom_target(swarmprop_source_id
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUTPUT=${PROJECT_BINARY_DIR}/generated/source_id.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/swarmprop_source_id.cmake
+  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/source_id.hpp
+  COMMENT "source identity for checkpoint snapshots")
+add_dependencies(swarmprop_cli swarmprop_source_id)
+target_include_directories(swarmprop_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(swarmprop_cli PRIVATE swarmprop TBB::tbb)
 if(BUILD_SHARED_LIBS)
   set_target_properties(swarmprop_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

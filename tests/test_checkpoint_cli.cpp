@@ -217,8 +217,9 @@ TEST_CASE("checkpoint: damaged, foreign and mismatched snapshots are refused", "
         std::string bad = good;
         bad[8] = 2;
         check_refused(f, bad, {}, {"snapshot 'bad.bin': snapshot format version 2", "reads version 1 only"});
-        check_refused(f, with_version(good, "9.9.9"), {},
-                      {"snapshot 'bad.bin': written by swarmprop 9.9.9, this is swarmprop",
+        // (Same length as this build's version: 0.1.0+ and the sources' 16 hex digits.)
+        check_refused(f, with_version(good, "0.1.0+0000000000000000"), {},
+                      {"snapshot 'bad.bin': written by swarmprop 0.1.0+0000000000000000, this is swarmprop 0.1.0+",
                        "resume it with the version that wrote it"});
     }
     SECTION("options that contradict the snapshot") {

@@ -9,6 +9,7 @@
 
 #include "cli/checksum64.hpp"
 #include "io/atomic_file.hpp"
+#include "source_id.hpp"
 #include "swarmprop/errors.hpp"
 
 #ifndef SWARMPROP_VERSION_TEXT
@@ -233,7 +234,10 @@ std::string read_bytes(const std::filesystem::path& path, const std::string& whe
 
 }  // namespace
 
-const char* swarmprop_version() noexcept { return SWARMPROP_VERSION_TEXT; }
+// The project version and the identity of the sources it was built from
+// (cmake/swarmprop_source_id.cmake): a snapshot resumes only in a build of the
+// very same sources, whose bits it can continue.
+const char* swarmprop_version() noexcept { return SWARMPROP_VERSION_TEXT "+" SWARMPROP_SOURCE_ID; }
 
 void write_snapshot(const std::filesystem::path& path, const run_snapshot& snapshot) {
     size_sink counter;

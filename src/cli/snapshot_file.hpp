@@ -45,7 +45,8 @@ struct run_snapshot {
     object_table objects;
 };
 
-// This build's version (CMake's PROJECT_VERSION).
+// This build's version: CMake's PROJECT_VERSION "+" the sources' identity
+// (cmake/swarmprop_source_id.cmake).
 const char* swarmprop_version() noexcept;
 
 // Writes `snapshot` to `path` atomically (a temporary beside it, fsync,
