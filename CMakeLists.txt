@@ -29,7 +29,7 @@ endif()
 
 file(GLOB SWARMPROP_LIBRARY_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/environment/*.cpp)
+     ${PROJECT_SOURCE_DIR}/src/environment/*.cpp ${PROJECT_SOURCE_DIR}/src/elsets/*.cpp)
 list(REMOVE_ITEM SWARMPROP_LIBRARY_SOURCES ${PROJECT_SOURCE_DIR}/src/io/atomic_file.cpp)
 # The atomic file writer: used by the library's writers and by the study
 # (which is not part of the library), so compiled once and linked into both.

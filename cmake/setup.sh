@@ -20,8 +20,11 @@ sanitize_build=${SWARMPROP_SANITIZE_BUILD_DIR:-$root/build-sanitize}
 jobs=$(nproc)
 
 # python3-matplotlib: scripts/plot_technote_study.py (the technote study's plots).
+# python3-sgp4: test data only - tests/test_sgp4_verification.cpp reads the
+# SGP4 verification set (SGP4-VER.TLE, tcppver.out) from the installed package;
+# nothing links or runs its code.
 packages=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libxsimd-dev liberfa-dev
-          libbenchmark-dev catch2 python3-matplotlib)
+          libbenchmark-dev catch2 python3-matplotlib python3-sgp4)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
