@@ -1,5 +1,5 @@
-# Debian 12 packages: libeigen3-dev, libtbb-dev, libxsimd-dev, liberfa-dev
-# (plus libbenchmark-dev and catch2 for bench/ and tests/). cmake/setup.sh
+# Debian 12 packages: libeigen3-dev, libtbb-dev, libxsimd-dev, liberfa-dev,
+# libpugixml-dev (plus libbenchmark-dev and catch2 for bench/ and tests/). cmake/setup.sh
 # installs whichever are missing.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -8,3 +8,6 @@ find_package(xsimd 8.1 REQUIRED)
 # ERFA (the IAU SOFA routines under a free licence) ships only a pkg-config file.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SWARMPROP_ERFA REQUIRED IMPORTED_TARGET erfa)
+
+# pugixml: the XML form of CCSDS OMM (src/elsets/omm_xml.cpp).
+find_package(pugixml 1.13 REQUIRED)
