@@ -3,12 +3,11 @@
 // files named by file and line.
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "elsets/omm_xml.hpp"
 #include "elsets/sgp4.hpp"
+#include "python_sgp4_data.hpp"
 
 using namespace swarmprop::detail;
 
@@ -32,13 +31,10 @@ std::string omm_element(const std::string& theory, const std::string& norad) {
 }  // namespace
 
 TEST_CASE("omm xml: CelesTrak's form, from python3-sgp4's sample", "[omm]") {
-    const std::string path = "/usr/lib/python3/dist-packages/sgp4/sample_omm.xml";
-    std::ifstream in(path);
-    INFO("python3-sgp4 must be installed (cmake/setup.sh installs it): " << path);
-    REQUIRE(in);
-    std::ostringstream text;
-    text << in.rdbuf();
-    const tle_read_result r = parse_omm_xml(text.str(), "sample_omm.xml");
+    const std::string text = read_python_sgp4_file("sample_omm.xml");
+    INFO("python3-sgp4 must be installed (cmake/setup.sh installs it): " << python_sgp4_dir);
+    REQUIRE(!text.empty());
+    const tle_read_result r = parse_omm_xml(text, "sample_omm.xml");
     REQUIRE(r.errors.empty());
     REQUIRE(r.elsets.size() == 1);
     const tle_elset& s = r.elsets[0];

@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <utility>
 #include <sstream>
@@ -27,19 +26,11 @@
 
 #include "elsets/sgp4.hpp"
 #include "elsets/tle.hpp"
+#include "python_sgp4_data.hpp"
 
 using namespace swarmprop::detail;
 
 namespace {
-
-const std::string package_dir = "/usr/lib/python3/dist-packages/sgp4/";
-
-std::string read_all(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 struct verification_case {
     tle_elset set;
@@ -59,7 +50,7 @@ struct expected_section {
 // The element sets (lines 1 and 2 cut to their 69 columns) and each line 2's
 // time range.
 std::vector<verification_case> read_cases(bool verify_checksums, tle_read_result* raw = nullptr) {
-    const std::string text = read_all(package_dir + "SGP4-VER.TLE");
+    const std::string text = read_python_sgp4_file("SGP4-VER.TLE");
     std::istringstream in(text);
     std::string line, tle_text;
     std::vector<std::array<double, 3>> ranges;
@@ -85,7 +76,7 @@ std::vector<verification_case> read_cases(bool verify_checksums, tle_read_result
 }
 
 std::vector<expected_section> read_expected() {
-    std::istringstream in(read_all(package_dir + "tcppver.out"));
+    std::istringstream in(read_python_sgp4_file("tcppver.out"));
     std::vector<expected_section> sections;
     std::string line;
     while (std::getline(in, line)) {
@@ -144,7 +135,7 @@ TEST_CASE("sgp4: the verification set's checksums are wrong where its comments s
 TEST_CASE("sgp4: every case of tcppver.out, TEME r and v and the error codes", "[sgp4]") {
     const std::vector<verification_case> cases = read_cases(false);
     const std::vector<expected_section> sections = read_expected();
-    INFO("python3-sgp4 must be installed (cmake/setup.sh installs it): " << package_dir);
+    INFO("python3-sgp4 must be installed (cmake/setup.sh installs it): " << python_sgp4_dir);
     REQUIRE(cases.size() == 33);
     REQUIRE(sections.size() == cases.size());
 

@@ -21,8 +21,8 @@ struct omm_failure {
 
 class omm_reader {
 public:
-    omm_reader(const omm_fields& fields, std::string_view source, std::size_t line)
-        : m_fields(fields), m_source(source), m_line(line) {}
+    omm_reader(const omm_fields& fields, std::string_view source, std::size_t line, bool metadata_implied)
+        : m_fields(fields), m_source(source), m_line(line), m_metadata_implied(metadata_implied) {}
 
     const omm_value* find(std::string_view key) const {
         const auto it = m_fields.find(key);
@@ -66,6 +66,7 @@ public:
     }
 
     void expect(std::string_view key, std::string_view wanted, std::string_view why) const {
+        if (m_metadata_implied && !find(key)) return;
         const omm_value& value = required(key);
         if (value.text != wanted) {
             fail(value.line, std::string(key) + " is " + abridged(value.text, "\"") + "; expected " +
@@ -77,6 +78,7 @@ private:
     const omm_fields& m_fields;
     std::string_view m_source;
     std::size_t m_line;
+    bool m_metadata_implied;
 };
 
 bool digits(std::string_view text, std::size_t first, std::size_t count, int& out) {
@@ -137,8 +139,8 @@ bool parse_epoch(std::string_view text, tle_elset& out) {
 }  // namespace
 
 bool elset_from_omm(const omm_fields& fields, std::string_view source, std::size_t line, tle_elset& out,
-                    std::string& error) {
-    const omm_reader r(fields, source, line);
+                    std::string& error, bool metadata_implied) {
+    const omm_reader r(fields, source, line, metadata_implied);
     try {
         tle_elset set;
         set.line = line;

@@ -25,7 +25,11 @@ using omm_fields = std::map<std::string, omm_value, std::less<>>;
 // message SGP4 cannot use (MEAN_ELEMENT_THEORY other than SGP4, REF_FRAME
 // other than TEME, TIME_SYSTEM other than UTC, CENTER_NAME other than
 // EARTH). `line` is where the message starts (named for missing keywords).
+// `metadata_implied`: the CSV and JSON forms CelesTrak serves carry no
+// MEAN_ELEMENT_THEORY, CENTER_NAME, REF_FRAME or TIME_SYSTEM (they are SGP4
+// element sets by definition); absent, those are taken as SGP4, EARTH, TEME
+// and UTC, present they are checked as usual.
 bool elset_from_omm(const omm_fields& fields, std::string_view source, std::size_t line, tle_elset& out,
-                    std::string& error);
+                    std::string& error, bool metadata_implied = false);
 
 }  // namespace swarmprop::detail
