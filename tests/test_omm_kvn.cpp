@@ -117,6 +117,10 @@ TEST_CASE("omm kvn: bad messages are named; the others in the file are read", "[
         bad_e.replace(bad_e.find("ECCENTRICITY = .1845686"), 23, "ECCENTRICITY = 0.18x");
         const tle_read_result v = parse_omm_kvn(bad_e, "v.omm");
         CHECK(v.errors.at(0).message == "v.omm:15: ECCENTRICITY is \"0.18x\"; expected a finite number");
+        std::string bad_i = good;
+        bad_i.replace(bad_i.find("INCLINATION = 34.2443"), 21, "INCLINATION = 234.244");
+        CHECK(parse_omm_kvn(bad_i, "i.omm").errors.at(0).message ==
+              "i.omm:16: INCLINATION is \"234.244\"; expected degrees from 0 to 180");
         const tle_read_result before = parse_omm_kvn("EPOCH = 2020-10-13T04:52:48\n" + good, "b.omm");
         CHECK(before.elsets.size() == 1);
         CHECK(before.errors.at(0).message ==

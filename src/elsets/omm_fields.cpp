@@ -55,6 +55,16 @@ public:
         return value ? number(*value, key) : fallback;
     }
 
+    double angle(std::string_view key, double upper) const {
+        const omm_value& value = required(key);
+        const double x = number(value, key);
+        if (!(x >= 0.0 && x <= upper)) {
+            fail(value.line, std::string(key) + " is " + abridged(value.text, "\"") + "; expected degrees from 0 to " +
+                                 std::to_string(static_cast<int>(upper)));
+        }
+        return x;
+    }
+
     std::uint64_t integer(std::string_view key, bool mandatory) const {
         const omm_value* value = mandatory ? &required(key) : find(key);
         if (!value) return 0;
@@ -161,10 +171,11 @@ bool elset_from_omm(const omm_fields& fields, std::string_view source, std::size
         if (!(set.eccentricity >= 0.0 && set.eccentricity < 1.0)) {
             r.fail(r.required("ECCENTRICITY").line, "ECCENTRICITY must be in [0, 1)");
         }
-        set.inclination_deg = r.number("INCLINATION", true);
-        set.raan_deg = r.number("RA_OF_ASC_NODE", true);
-        set.argp_deg = r.number("ARG_OF_PERICENTER", true);
-        set.mean_anomaly_deg = r.number("MEAN_ANOMALY", true);
+        // The same bounds as the TLE reader's (CCSDS 502.0-B-3 table 4-2).
+        set.inclination_deg = r.angle("INCLINATION", 180.0);
+        set.raan_deg = r.angle("RA_OF_ASC_NODE", 360.0);
+        set.argp_deg = r.angle("ARG_OF_PERICENTER", 360.0);
+        set.mean_anomaly_deg = r.angle("MEAN_ANOMALY", 360.0);
         set.catalog_number = static_cast<std::uint32_t>(r.integer("NORAD_CAT_ID", true));
         set.bstar = r.number("BSTAR", true);
         set.ndot_over_2 = r.number("MEAN_MOTION_DOT", false);
