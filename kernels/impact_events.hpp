@@ -14,7 +14,6 @@
 // the crossing.
 #pragma once
 
-#include "attitude_math.hpp"
 #include "kepler_lanes.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
@@ -22,11 +21,14 @@ namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 // Lanes whose start conic has its periapsis radius q below `radius`:
 // q < R  <=>  p < R (1 + e)  <=>  P - mu R < mu R e  (P = p mu = |r x v|^2),
 // i.e. P < mu R, or (P - mu R)^2 < (mu R)^2 e^2 with e^2 = 1 - P alpha / mu.
+// P = r^2 v^2 - (r.v)^2 = r0^2 v0^2 - mu sigma0^2 from what the Kepler start
+// holds (Lagrange's identity); its cancellation for near-radial lanes only
+// sends them to the exact scalar test, which they need anyway.
 template <class V>
 inline typename lane_ops<V>::mask periapsis_below(const kepler_start<V>& k, double mu,
                                                   double radius) noexcept {
     using L = lane_ops<V>;
-    const V p_mu = norm2(cross(k.r0(), k.v0()));
+    const V p_mu = L::fma(k.r0_norm * k.r0_norm, k.v0_sq, V(-mu) * (k.sigma0 * k.sigma0));
     const V mu_r(mu * radius);
     const V gap = p_mu - mu_r;
     const V e2 = L::max(L::fma(-p_mu * V(1.0 / mu), k.alpha, V(1.0)), V(0.0));

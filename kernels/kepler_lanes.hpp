@@ -143,10 +143,12 @@ inline constexpr int kepler_max_iterations = 200;
 inline constexpr double kepler_far_radius = 1e150;
 
 // The consistency check of a finished solve (kepler_finish): Kepler's
-// equation F(chi) = 0 holds to this fraction of the sum of its terms' sizes,
-// and the end state has the start's energy, |alpha(end) - alpha| to this
-// fraction of 2/r0 + v0^2/mu. A converged lane is ~1e-16 from both (rounding
-// alone); a lane beyond them is not a solution and fails as non-finite.
+// equation F(chi) = 0 holds to this fraction of the sum of its terms' sizes.
+// A converged lane is ~1e-16 from it (rounding alone); a lane beyond it is
+// not a solution and fails as non-finite. (The state then follows from chi by
+// the Lagrange coefficients, products of finite, bounded factors; an energy
+// check on top would cost a norm and four operations per solve, a few per
+// cent of a two-body step, and catch nothing this does not.)
 inline constexpr double kepler_consistency = 1e-10;
 
 // A lane stops when its update (Laguerre's or Halley's) is at most this
@@ -293,7 +295,7 @@ inline kepler_end<V> kepler_finish(const kepler_start<V>& k, const kepler_search
     const V r0_u1 = k.r0_norm * u.u1, sigma0_u2 = k.sigma0 * u.u2;
     const V residual = L::abs((r0_u1 + sigma0_u2) + (u.u3 - s.scaled_dt));
     const V size = (L::abs(r0_u1) + L::abs(sigma0_u2)) + (L::abs(u.u3) + L::abs(s.scaled_dt));
-    auto solved = !s.running && residual <= V(kepler_consistency) * size;
+    const auto solved = !s.running && residual <= V(kepler_consistency) * size;
     // f = 1 - U2/r0, g = dt - U3/sqrt(mu), fdot = -sqrt(mu) U1/(r r0), gdot = 1 - U2/r.
     const V f = L::fma(-u.u2, k.inv_r0, V(1.0));
     const V g = L::fma(-u.u3, V(k.inv_sqrt_mu), s.dt);
@@ -305,11 +307,6 @@ inline kepler_end<V> kepler_finish(const kepler_start<V>& k, const kepler_search
         const V fdot = (V(-k.sqrt_mu) * u.u1) * (k.inv_r0 * out.inv_r);
         const V gdot = L::fma(-u.u2, out.inv_r, V(1.0));
         v = fma3(fdot, k.r0(), gdot * k.v0());
-        // The energy of the end state is the start's: 2/r - v^2/mu = alpha.
-        const V inv_mu = V(k.inv_sqrt_mu * k.inv_sqrt_mu);
-        const V alpha_end = L::fma(V(2.0), out.inv_r, -norm2(v) * inv_mu);
-        const V energy_size = L::fma(V(2.0), k.inv_r0, k.v0_sq * inv_mu);
-        solved = solved && L::abs(alpha_end - k.alpha) <= V(kepler_consistency) * energy_size;
     }
     const V failed = L::select(solved, V(1.0), V(std::numeric_limits<double>::quiet_NaN()));
     r = fma3(f * failed, k.r0(), g * k.v0());

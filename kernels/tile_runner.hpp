@@ -287,10 +287,11 @@ private:
     // both modes, is not its trajectory). Only stages within the step count:
     // the compositions' drifts of SY6 and SY8 overshoot its end (partial sums
     // of their coefficients beyond 1), to positions the trajectory reaches
-    // in a later step, if at all.
+    // in a later step, if at all. (A stage at the step start is the step
+    // before's end, checked as such.)
     template <std::size_t J>
     void note_cowell_sample(std::size_t t, const V& r2) noexcept {
-        if constexpr (stage_fractions<M>[J] < 0.0 || stage_fractions<M>[J] > 1.0) return;
+        if constexpr (stage_fractions<M>[J] <= 0.0 || stage_fractions<M>[J] > 1.0) return;
         V& closest = deferred_checks ? m_closest_r2[t] : m_step_min_r2[t];
         if constexpr (stabilising)
             closest = L::select(m_batch[t].alive && !m_stabilised[t], L::min(closest, r2), closest);
@@ -441,9 +442,12 @@ private:
                         cowell_force<NB, V> force{b.a0, bodies_next, m_block.mu_central, b.h_a0,
                                                   minus_mu_h_next};
                         Step::template stage<0>(b.r, b.v, h_next, force, m_cowell[t]);
-                        // (The step's own samples: with start_r2_reused, stage
-                        // 0 is at r1 and this is also the check of r1.)
-                        note_cowell_sample<0>(t, force.last_r2);
+                        // With start_r2_reused, stage 0 is at r1: its |r|^2
+                        // is the check of r1. Otherwise a sample of its step.
+                        if constexpr (start_r2_reused)
+                            m_closest_r2[t] = L::min(m_closest_r2[t], force.last_r2);
+                        else
+                            note_cowell_sample<0>(t, force.last_r2);
                         if constexpr (E > 1) {
                             Step::template stage<1>(b.r, b.v, h_next, force, m_cowell[t]);
                             note_cowell_sample<1>(t, force.last_r2);
