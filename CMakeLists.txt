@@ -44,7 +44,8 @@ foreach(target swarmprop_objects swarmprop_atomic_file)
   target_compile_options(${target} PRIVATE ${SWARMPROP_FP_FLAGS} -Wall -Wextra)
   target_include_directories(${target} PRIVATE
     ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/kernels)
-  target_link_libraries(${target} PRIVATE Eigen3::Eigen TBB::tbb PkgConfig::SWARMPROP_ERFA pugixml::pugixml)
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen TBB::tbb PkgConfig::SWARMPROP_ERFA pugixml::pugixml
+    nlohmann_json::nlohmann_json)
 endforeach()
 set(SWARMPROP_LIBRARY_OBJECTS
   $<TARGET_OBJECTS:swarmprop_objects> $<TARGET_OBJECTS:swarmprop_atomic_file> ${SWARMPROP_KERNEL_OBJECTS})
@@ -58,7 +59,8 @@ if(NOT BUILD_SHARED_LIBS)
 endif()
 target_include_directories(swarmprop PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(swarmprop PUBLIC Eigen3::Eigen PRIVATE TBB::tbb PkgConfig::SWARMPROP_ERFA pugixml::pugixml)
+target_link_libraries(swarmprop PUBLIC Eigen3::Eigen PRIVATE TBB::tbb PkgConfig::SWARMPROP_ERFA pugixml::pugixml
+    nlohmann_json::nlohmann_json)
 
 # The technote study (`swarmprop study`): an application of the public API,
 # part of the CLI, not of the installed library.
@@ -76,7 +78,8 @@ add_library(swarmprop_internal STATIC ${SWARMPROP_LIBRARY_OBJECTS} $<TARGET_OBJE
 target_compile_definitions(swarmprop_internal PUBLIC ${SWARMPROP_BUILT_ISA_DEFINITIONS})
 target_include_directories(swarmprop_internal PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/kernels)
-target_link_libraries(swarmprop_internal PUBLIC Eigen3::Eigen TBB::tbb PkgConfig::SWARMPROP_ERFA pugixml::pugixml)
+target_link_libraries(swarmprop_internal PUBLIC Eigen3::Eigen TBB::tbb PkgConfig::SWARMPROP_ERFA pugixml::pugixml
+    nlohmann_json::nlohmann_json)
 
 # The command-line tool.
 file(GLOB SWARMPROP_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)

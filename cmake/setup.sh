@@ -24,7 +24,8 @@ jobs=$(nproc)
 # SGP4 verification set (SGP4-VER.TLE, tcppver.out) from the installed package;
 # nothing links or runs its code.
 packages=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libxsimd-dev liberfa-dev
-          libbenchmark-dev catch2 python3-matplotlib python3-sgp4 libpugixml-dev)
+          libbenchmark-dev catch2 python3-matplotlib python3-sgp4 libpugixml-dev
+          nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,5 +1,5 @@
 # Debian 12 packages: libeigen3-dev, libtbb-dev, libxsimd-dev, liberfa-dev,
-# libpugixml-dev (plus libbenchmark-dev and catch2 for bench/ and tests/). cmake/setup.sh
+# libpugixml-dev, nlohmann-json3-dev (plus libbenchmark-dev and catch2 for bench/ and tests/). cmake/setup.sh
 # installs whichever are missing.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -11,3 +11,6 @@ pkg_check_modules(SWARMPROP_ERFA REQUIRED IMPORTED_TARGET erfa)
 
 # pugixml: the XML form of CCSDS OMM (src/elsets/omm_xml.cpp).
 find_package(pugixml 1.13 REQUIRED)
+
+# nlohmann-json (header-only): the JSON form of OMM (src/elsets/omm_json.cpp).
+find_package(nlohmann_json 3.11 REQUIRED)
