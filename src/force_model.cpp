@@ -107,20 +107,21 @@ std::string bodies_name(const force_model& model) {
 
 // Grammar (strict ISO 8601 calendar form, fixed field widths):
 //   YYYY-MM-DD [ T hh:mm [ :ss [ .f+ ] ] ] [ " TT" ]
-// The value is always TT. A trailing "Z" (UTC in ISO 8601) is refused: taken
-// as TT it would be 69.184 s off since 2017 (TT - UTC = 32.184 s + leap
-// seconds), and converting it would need the leap-second table for a scale
-// the rest of the program does not use.
+// The value stored is TT. A trailing "Z" (UTC in ISO 8601, the scale element
+// sets are dated in) is converted by ERFA's leap-second table (eraUtctai,
+// eraTaitt): TT - UTC = 32.184 s + TAI - UTC, 69.184 s since 2017.
 void set_epoch_iso(force_model& model, std::string_view iso_tt) {
-    constexpr const char* expected = "expected YYYY-MM-DD or YYYY-MM-DDThh:mm[:ss[.fff]] (TT)";
+    constexpr const char* expected = "expected YYYY-MM-DD or YYYY-MM-DDThh:mm[:ss[.fff]] (TT; with a trailing Z, UTC)";
 
     std::string_view s = iso_tt;
-    if (s.size() >= 3 && s.substr(s.size() - 3) == " TT")
+    // ISO 8601's "Z" marks UTC: converted through ERFA's leap seconds below.
+    bool utc = false;
+    if (s.size() >= 3 && s.substr(s.size() - 3) == " TT") {
         s.remove_suffix(3);
-    else if (!s.empty() && (s.back() == 'Z' || s.back() == 'z'))
-        throw_option_error("--epoch", iso_tt,
-                           "a trailing 'Z' marks UTC, but the epoch is read as TT (TT = UTC + 69.184 s since "
-                           "2017): give the TT time without the 'Z'");
+    } else if (!s.empty() && (s.back() == 'Z' || s.back() == 'z')) {
+        s.remove_suffix(1);
+        utc = true;
+    }
 
     std::size_t pos = 0;
     // Reads exactly `width` digits at pos as an integer.
@@ -190,21 +191,34 @@ void set_epoch_iso(force_model& model, std::string_view iso_tt) {
     if (minute > 59)
         throw_option_error("--epoch", iso_tt,
                            "minute " + std::to_string(minute) + " out of range 0..59");
-    // TT has no leap seconds: 60 is never a valid second.
-    if (whole_second > 59)
+    // TT has no leap seconds: 60 is never a valid second; in UTC it is on
+    // the last day of a leap second (eraDtf2d checks which days).
+    if (whole_second > (utc ? 60 : 59))
         throw_option_error("--epoch", iso_tt,
-                           "second " + std::to_string(whole_second) + " out of range 0..59");
+                           "second " + std::to_string(whole_second) + " out of range 0.." + (utc ? "60" : "59"));
 
     // eraDtf2d (SOFA/ERFA): calendar date and time in the given scale to a
     // two-part JD, d1 = the JD of 0h of the day (ending in .5) and d2 = the
     // fraction of the day, so that the split keeps the full precision of the
     // time of day (J2000.0 = 2451544.5 + 0.5).
     double d1 = 0.0, d2 = 0.0;
-    const int status = eraDtf2d("TT", year, month, day, hour, minute, second, &d1, &d2);
-    if (status != 0)
+    const int status = eraDtf2d(utc ? "UTC" : "TT", year, month, day, hour, minute, second, &d1, &d2);
+    // UTC: status 1 is a year past ERFA's leap-second table (its last
+    // TAI-UTC is used, as for every such date); 2 a second beyond the day
+    // (60 where no leap second was).
+    if (status != 0 && !(utc && status == 1))
         throw_option_error(
             "--epoch", iso_tt,
-            "not a valid TT date/time (eraDtf2d status " + std::to_string(status) + ")");
+            std::string("not a valid ") + (utc ? "UTC" : "TT") + " date/time (eraDtf2d status " +
+                std::to_string(status) + (status == 2 ? ": the second is beyond the end of that day" : "") + ")");
+    if (utc) {
+        // UTC -> TAI (ERFA's leap seconds; UTC begins in 1960) -> TT.
+        // Before 1960 eraDat answers 0 s with a warning only: refused here.
+        double tai1 = 0.0, tai2 = 0.0;
+        if (year < 1960 || eraUtctai(d1, d2, &tai1, &tai2) < 0)
+            throw_option_error("--epoch", iso_tt, "ERFA has no UTC for that date (UTC begins in 1960)");
+        eraTaitt(tai1, tai2, &d1, &d2);
+    }
 
     // Commit only after everything succeeded (strong exception guarantee).
     model.epoch_jd_tt1 = d1;

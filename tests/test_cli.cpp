@@ -194,7 +194,7 @@ TEST_CASE("cli: bad input is refused, naming it, and leaves no output", "[cli]")
         {"output is a device", good, with(args, "--output", "/dev/null"), {"/dev/null", "not a regular file"}},
         {"output path empty", good, with(args, "--output", ""), {"--output ''", "empty"}},
         {"output is the input", good, with(args, "--output", "bad.csv"), {"--output 'bad.csv'", "is the input file"}},
-        {"epoch in UTC", good, with(args, "--epoch", "2024-03-01T00:00:00Z"), {"--epoch", "'Z'", "UTC", "TT"}},
+        {"epoch before UTC", good, with(args, "--epoch", "1950-03-01T00:00:00Z"), {"--epoch", "UTC begins in 1960"}},
         {"epoch beyond the ephemeris", good, with(args, "--epoch", "9999-01-01"),
          {"--epoch \"9999-01-01\"", "--duration 100", "1900-2100"}},
         {"duration beyond the ephemeris", good, with(args, "--duration", "1e10"),

@@ -124,14 +124,22 @@ TEST_CASE("set_epoch_iso errors name the text and the bad field", "[force_model]
     }
 }
 
-TEST_CASE("set_epoch_iso refuses a UTC epoch instead of reading it as TT", "[force_model]") {
-    // ISO 8601's "Z" is UTC; read as TT it would put the epoch 69.184 s off (2017 on).
+TEST_CASE("set_epoch_iso reads a UTC epoch (Z) through the leap seconds", "[force_model]") {
+    // TT - UTC = 32.184 s + (TAI - UTC): 32 s from 1999 to 2005, 37 s since
+    // 2017 (IERS Bulletin C); a leap second's 60th second exists in UTC only.
+    const auto seconds_after = [](const char* utc, const char* tt) {
+        const force_model a = epoch_of(utc), b = epoch_of(tt);
+        return ((a.epoch_jd_tt1 - b.epoch_jd_tt1) + (a.epoch_jd_tt2 - b.epoch_jd_tt2)) * 86400.0;
+    };
+    CHECK(seconds_after("2000-01-01T12:00:00Z", "2000-01-01T12:01:04.184") == Approx(0.0).margin(1e-6));
+    CHECK(seconds_after("2024-03-01Z", "2024-03-01T00:01:09.184") == Approx(0.0).margin(1e-6));
+    CHECK(seconds_after("2024-03-01T00:00z", "2024-03-01T00:01:09.184") == Approx(0.0).margin(1e-6));
+    CHECK(seconds_after("2016-12-31T23:59:60Z", "2017-01-01T00:01:08.184") == Approx(0.0).margin(1e-6));
     force_model m;
-    for (const char* utc : {"2000-01-01T12:00:00Z", "2024-03-01Z", "2024-03-01T00:00z"}) {
-        INFO(utc);
-        CHECK_THROWS_WITH(set_epoch_iso(m, utc),
-                          Contains("--epoch \"" + std::string(utc) + "\"") && Contains("'Z' marks UTC"));
-    }
+    CHECK_THROWS_WITH(set_epoch_iso(m, "2016-12-30T23:59:60Z"),
+                      Contains("--epoch \"2016-12-30T23:59:60Z\"") && Contains("beyond the end of that day"));
+    CHECK_THROWS_WITH(set_epoch_iso(m, "1950-01-01T00:00:00Z"), Contains("UTC begins in 1960"));
+    CHECK_THROWS_WITH(set_epoch_iso(m, "2024-03-01T00:00:60"), Contains("second 60 out of range 0..59"));
     CHECK(epoch_jd(m) == constants::jd_j2000);  // untouched
 }
 

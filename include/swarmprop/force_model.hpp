@@ -33,10 +33,11 @@ SWARMPROP_API force_model parse_bodies(std::string_view text, force_model base =
 // "earth,moon,sun" style name of the bodies in `model`.
 SWARMPROP_API std::string bodies_name(const force_model& model);
 
-// Parses an ISO-8601 TT epoch "YYYY-MM-DD", "YYYY-MM-DDTHH:MM[:SS[.fff]]" (an
-// optional trailing " TT" is accepted; a trailing "Z", ISO 8601's mark of UTC,
-// is refused rather than read as TT, which would put the epoch 64-69 s off) and
-// stores it in model.epoch_jd_tt1/2 as ERFA's eraDtf2d splits it (JD of 0h,
+// Parses an ISO-8601 epoch "YYYY-MM-DD", "YYYY-MM-DDTHH:MM[:SS[.fff]]" in TT
+// (an optional trailing " TT" is accepted) or, with a trailing "Z" (ISO
+// 8601's mark of UTC), in UTC - converted to TT through ERFA's leap seconds
+// (UTC from 1960; second 60 only where a leap second was) - and stores it in
+// model.epoch_jd_tt1/2 (TT: as ERFA's eraDtf2d splits it, JD of 0h and
 // fraction of the day). Throws input_error naming the text and the field,
 // e.g. `--epoch "2024-13-01": month 13 out of range 1..12`; the model is left
 // unchanged then.
