@@ -22,6 +22,18 @@ const char* lane_status_name(lane_status s) noexcept {
             return "nonfinite";
         case lane_status::impact:
             return "impact";
+        case lane_status::sgp4_mean_eccentricity:
+            return "sgp4_mean_eccentricity";
+        case lane_status::sgp4_mean_motion:
+            return "sgp4_mean_motion";
+        case lane_status::sgp4_perturbed_eccentricity:
+            return "sgp4_perturbed_eccentricity";
+        case lane_status::sgp4_semi_latus_rectum:
+            return "sgp4_semi_latus_rectum";
+        case lane_status::sgp4_suborbital:
+            return "sgp4_suborbital";
+        case lane_status::sgp4_decayed:
+            return "sgp4_decayed";
         case lane_status::padding:
             return "padding";
     }

@@ -215,8 +215,8 @@ TEST_CASE("checkpoint: damaged, foreign and mismatched snapshots are refused", "
     }
     SECTION("another format version or swarmprop version") {
         std::string bad = good;
-        bad[8] = 2;
-        check_refused(f, bad, {}, {"snapshot 'bad.bin': snapshot format version 2", "reads version 1 only"});
+        bad[8] = 3;
+        check_refused(f, bad, {}, {"snapshot 'bad.bin': snapshot format version 3", "reads version 2 only"});
         // (Same length as this build's version: 0.1.0+ and the sources' 16 hex digits.)
         check_refused(f, with_version(good, "0.1.0+0000000000000000"), {},
                       {"snapshot 'bad.bin': written by swarmprop 0.1.0+0000000000000000, this is swarmprop 0.1.0+",
@@ -272,6 +272,6 @@ TEST_CASE("checkpoint: bad checkpoint options are refused before the run", "[cli
     CHECK_THAT(r.err, Contains("--output 'out.csv': is the same file as --resume 'out.csv'"));
     const test::run_result missing = test::run_cli(dir, {"propagate", "--output", "out.csv", "--method", "rk4"});
     CHECK(missing.exit_code == 2);
-    CHECK_THAT(missing.err, Contains("missing required option --input IN.csv (or --resume FILE)"));
+    CHECK_THAT(missing.err, Contains("missing required option --input IN (or --resume FILE)"));
     CHECK_FALSE(fs::exists(dir / "ck.bin"));
 }

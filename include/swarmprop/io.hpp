@@ -6,6 +6,7 @@
 // and `status` columns).
 //   required: id, x, y, z (m), vx, vy, vz (m/s)
 //   optional: ax0, ay0, az0 (m/s^2, the constant extra acceleration; default 0)
+//   optional: name (text, e.g. a catalogue name: carried to the output)
 //   optional attitude (SPEC section 5), all or none of
 //     qw, qx, qy, qz (unit quaternion, scalar first, body to inertial; within
 //       swarmprop::unit_quaternion_tolerance = 1e-6 of unit length, normalised),
@@ -30,10 +31,11 @@
 // as \x00), e.g.
 //   objects.csv:17: column 'vx': "1.2.3" is not a number
 //
-// Output: header `id,x,y,z,vx,vy,vz[,attitude][,extra...],stabilised_steps,status`,
+// Output: header `id[,name],x,y,z,vx,vy,vz[,attitude][,extra...],stabilised_steps,status`,
 // one row per object in
 // lane order, numbers with 17 significant digits so that reading the file back
-// gives bit-identical doubles. [attitude] is all 14 attitude columns
+// gives bit-identical doubles; a value that is not finite (the NaN state of an
+// object SGP4 refused, which has none) is an empty field. [attitude] is all 14 attitude columns
 // (qw .. damping) when the state has attitude arrays, with empty fields for
 // objects without attitude. The file is replaced atomically: either the old
 // content or the complete new one is there, never a partial file.
@@ -54,6 +56,9 @@ namespace swarmprop {
 // The objects of one file: ids[i] names lane i of `state`.
 struct object_table {
     std::vector<std::string> ids;
+    // Empty, or one name per object (the input's `name` column, or the
+    // element sets' names); empty strings for objects without one.
+    std::vector<std::string> names;
     swarm_state state;
     // 1-based line of each object in its source, for messages about an object
     // found later (e.g. by the propagator).
@@ -94,11 +99,12 @@ struct named_column {
 // Columns: id, x..vz, the attitude columns (states with attitude arrays), the
 // extra columns, stabilised_steps, status, t_event: event_time - time_origin
 // (the CLI passes the run's start: seconds after it), empty for lanes without
-// an event.
+// an event. `names`: empty, or one per object, written as a `name` column
+// after `id`.
 SWARMPROP_API void write_objects_csv(const std::filesystem::path& path,
                                      std::span<const std::string> ids, const swarm_state& state,
                                      std::span<const named_column> extra_columns = {},
-                                     double time_origin = 0.0);
+                                     double time_origin = 0.0, std::span<const std::string> names = {});
 
 // What remove_unfinished_outputs() did.
 struct unfinished_outputs {
@@ -119,6 +125,6 @@ SWARMPROP_API unfinished_outputs remove_unfinished_outputs() noexcept;
 SWARMPROP_API std::string format_objects_csv(std::span<const std::string> ids,
                                              const swarm_state& state,
                                              std::span<const named_column> extra_columns = {},
-                                             double time_origin = 0.0);
+                                             double time_origin = 0.0, std::span<const std::string> names = {});
 
 }  // namespace swarmprop

@@ -15,10 +15,25 @@ enum class lane_status : std::uint8_t {
     ok = 0,
     nonfinite = 1,  // a step produced a NaN or infinity
     impact = 2,     // the lane's distance fell below the central body's radius
+    // An element set SGP4 refused (Vallado, Crawford, Hujsak & Kelso 2006,
+    // AIAA 2006-6753, "error codes"): the value is 10 + the model's code;
+    // such a lane never had a state (it holds NaN) and is never propagated.
+    sgp4_mean_eccentricity = 11,       // 1: mean e outside [-0.001, 1)
+    sgp4_mean_motion = 12,             // 2: mean motion <= 0
+    sgp4_perturbed_eccentricity = 13,  // 3: e after the lunar-solar periodics outside [0, 1]
+    sgp4_semi_latus_rectum = 14,       // 4: p < 0
+    sgp4_suborbital = 15,              // 5: not raised by the model (Rev06 dropped it)
+    sgp4_decayed = 16,                 // 6: radius below one Earth radius
     padding = 255,  // not an object: SIMD padding
 };
 
 SWARMPROP_API const char* lane_status_name(lane_status s) noexcept;
+
+// The SGP4 error code (1-6) of an sgp4_* status, 0 for every other status.
+constexpr int sgp4_error_code(lane_status s) noexcept {
+    const int v = static_cast<int>(s);
+    return v >= 11 && v <= 16 ? v - 10 : 0;
+}
 
 // The per-lane arrays. `a0` is the constant extra acceleration of SPEC section 1.
 // `stabilised_steps` counts the steps a lane took in stabilised (Encke) mode;

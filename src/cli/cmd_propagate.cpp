@@ -19,6 +19,7 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "cli/propagate_request.hpp"
+#include "cli/read_input.hpp"
 #include "cli/snapshot_file.hpp"
 #include "io/message_text.hpp"
 #include "swarmprop/force_model.hpp"
@@ -61,11 +62,12 @@ struct run_progress {
 };
 
 void print_summary(const propagate_request& request, const object_table& table, const propagator& engine,
-                   const run_progress& progress, double wall_seconds) {
+                   const run_progress& progress, double wall_seconds, const input_summary& input) {
     const method_info& m = method(request.options.method);
     const double object_steps = double(table.ids.size()) * double(progress.steps_total);
     const double object_steps_here = double(table.ids.size()) * double(progress.steps_total - progress.first_step);
     summary_line("input", request.input.string() + (request.resume.empty() ? "" : " (as the snapshot says)"));
+    if (!input.format.empty()) summary_line("input format", input.format);
     if (!request.resume.empty())
         summary_line("resumed", "from " + request.resume.string() + " after step " +
                                     std::to_string(progress.first_step) + " of " +
@@ -120,7 +122,10 @@ void print_summary(const propagate_request& request, const object_table& table, 
     for (std::size_t i = 0; i < table.ids.size(); ++i) {
         const lane_status s = table.state.status(i);
         if (s == lane_status::ok) continue;
-        if (++failed <= max_examples) {
+        if (++failed > max_examples) continue;
+        if (const auto refusal = input.refusals.find(i); refusal != input.refusals.end()) {
+            examples += "  " + detail::printable(refusal->second) + "; status " + lane_status_name(s) + "\n";
+        } else {
             examples += "  " + detail::abridged(table.ids[i]) + " (input line " +
                         std::to_string(table.source_lines[i]) + "): " + lane_status_name(s);
             const double event = table.state.data(component::event_time)[i];
@@ -146,15 +151,17 @@ void print_summary(const propagate_request& request, const object_table& table, 
 int run_propagate(arguments args) {
     const parsed_options options = parse_options(args, propagate_option_specs());
     if (options.help_requested()) {
-        std::fputs(format_help("swarmprop propagate --input IN.csv --output OUT.csv --method NAME --step S "
+        std::fputs(format_help("swarmprop propagate --input IN --output OUT.csv --method NAME --step S "
                                "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
                                "       [--stabilise auto|off|always] [--stabilise-threshold X] [--gravity-gradient on|off]\n"
                                "       [--checkpoint FILE --checkpoint-every T]\n"
                                "   or: swarmprop propagate --resume FILE --output OUT.csv [--threads N] [--checkpoint FILE]",
-                               "Propagates every object of IN.csv from the epoch over D seconds in steps of S\n"
+                               "Propagates every object of IN from the epoch over D seconds in steps of S\n"
                                "seconds and writes the final states to OUT.csv in input order. Objects with\n"
                                "attitude columns have their orientation and angular velocity advanced with the\n"
-                               "orbit by the same method (SPEC section 5). Objects that fail\n"
+                               "orbit by the same method (SPEC section 5). IN is our CSV or element sets (TLE,\n"
+                               "OMM KVN/XML/JSON/CSV), which SGP4 takes from their epochs to the start; without\n"
+                               "--epoch they start at the latest element-set epoch. Objects that fail\n"
                                "(impact, non-finite state) are frozen at their last good state and written with\n"
                                "their status. With --checkpoint, a snapshot of the run replaces FILE after the\n"
                                "first step ending at or after each multiple of T simulated seconds; --resume\n"
@@ -189,8 +196,12 @@ int run_propagate(arguments args) {
     // Before reading: a bad SWARMPROP_FORCE_ISA is reported without parsing a
     // large file first.
     const propagator engine(request.options);
+    input_summary input;
     if (request.resume.empty()) {
-        snapshot.objects = read_objects_csv(request.input);
+        input_objects objects = read_run_input(request, options, input);
+        snapshot.objects = std::move(objects.objects);
+        // Lanes SGP4 refused never ran: failed from the start.
+        snapshot.lanes_failed = objects.refusals.size();
         // 1e200 m would propagate to `ok`: nonsense, refused before any step.
         check_objects_in_domain(snapshot.objects, request.input.string());
         snapshot.swarmprop_version = swarmprop_version();
@@ -229,8 +240,8 @@ int run_propagate(arguments args) {
     progress.lanes_failed = snapshot.lanes_failed;
 
     const object_table& table = snapshot.objects;
-    write_objects_csv(request.output, table.ids, table.state);
-    print_summary(request, table, engine, progress, wall.count());
+    write_objects_csv(request.output, table.ids, table.state, {}, 0.0, table.names);
+    print_summary(request, table, engine, progress, wall.count(), input);
     return exit_ok;
 }
 

@@ -21,16 +21,21 @@ namespace {
 // --input, --method, --step and --duration are required for a fresh run
 // only (parse_request checks them): a resumed run takes them from its snapshot.
 constexpr option_spec specs[] = {
-    {"input", "IN.csv",
-     "objects: columns id,x,y,z,vx,vy,vz [ax0,ay0,az0] in m, m/s, m/s^2; optional attitude "
-     "qw,qx,qy,qz,wx,wy,wz,I1,I2,I3 [tx,ty,tz,damping]"},
+    {"input", "IN",
+     "objects: our CSV (columns id,x,y,z,vx,vy,vz [ax0,ay0,az0] in m, m/s, m/s^2; optional name; optional "
+     "attitude qw,qx,qy,qz,wx,wy,wz,I1,I2,I3 [tx,ty,tz,damping]) or element sets (TLE, OMM KVN/XML/JSON/CSV), "
+     "taken by SGP4 to the epoch; the format by content"},
+    {"input-format", "FORMAT", "the input's format instead of its content's: csv, tle, omm-kvn, omm-xml, omm-json "
+     "or omm-csv"},
     {"output", "OUT.csv",
      "final states (id,x,y,z,vx,vy,vz[,attitude],stabilised_steps,status,t_event); replaced atomically", true},
     {"method", "NAME", "integration method; `swarmprop methods` lists them"},
     {"step", "SECONDS", "step length, > 0"},
     {"duration", "SECONDS", "time to propagate, > 0; a remainder shortens the last step"},
     {"bodies", "LIST", "earth, earth,moon, earth,sun or earth,moon,sun (default earth,moon,sun)"},
-    {"epoch", "ISO-8601", "TT epoch of the input states, e.g. 2024-03-01T00:00:00 (default J2000.0)"},
+    {"epoch", "ISO-8601",
+     "epoch of the start, TT (2024-03-01T00:00:00) or UTC with a Z (2024-03-01T00:00:00Z); default J2000.0, "
+     "for element sets the latest element-set epoch"},
     {"threads", "N", "worker threads, 1 .. 4096; no more than TBB grants run (default: all cores)"},
     {"isa", "NAME", "kernel instruction set; `swarmprop isas` lists them (default: the best)"},
     {"stabilise", "MODE", "orbit stabilisation (Encke): auto, off or always (default auto)"},
@@ -102,10 +107,12 @@ void parse_run_settings(const parsed_options& options, propagate_request& reques
     }
     if (const auto epoch = options.value("epoch")) {
         set_epoch_iso(request.options.forces, *epoch);
-        // set_epoch_iso takes a trailing " TT" as well; show it once.
+        // set_epoch_iso takes a trailing " TT" as well; show it once. A
+        // trailing Z is UTC (converted to TT by set_epoch_iso).
         std::string_view shown = *epoch;
         if (shown.ends_with(" TT")) shown.remove_suffix(3);
-        request.epoch_text = std::string(shown) + " TT";
+        const bool utc = shown.ends_with("Z") || shown.ends_with("z");
+        request.epoch_text = std::string(shown) + (utc ? " (UTC)" : " TT");
     }
     if (const auto isa_text = options.value("isa")) {
         const std::optional<isa> which = parse_isa(*isa_text);

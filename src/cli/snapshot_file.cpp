@@ -109,6 +109,9 @@ void encode(encoder<Sink>& e, const run_snapshot& s) {
     for (const std::string& name : t.ignored_columns) e.text(name);
     for (const std::string& id : t.ids) e.text(id);
     for (const std::size_t line : t.source_lines) e.u64(line);
+    // Format 2: the names (element-set inputs), so that a resumed run writes them.
+    e.u8(!t.names.empty());
+    for (const std::string& name : t.names) e.text(name);
     for (int c = 0; c < component_count; ++c) e.doubles(state.values(static_cast<component>(c)));
     if (state.has_attitude_arrays())
         for (int c = 0; c < attitude_component_count; ++c) e.doubles(state.values(static_cast<attitude_component>(c)));
@@ -188,6 +191,10 @@ void decode(decoder& d, run_snapshot& s) {
     for (std::uint64_t i = 0; i < n; ++i) t.ids.push_back(d.text("the object ids"));
     t.source_lines.reserve(std::size_t(n));
     for (std::uint64_t i = 0; i < n; ++i) t.source_lines.push_back(std::size_t(d.u64("the input lines")));
+    if (d.u8("the names flag")) {
+        t.names.reserve(std::size_t(n));
+        for (std::uint64_t i = 0; i < n; ++i) t.names.push_back(d.text("the object names"));
+    }
     t.state = swarm_state(std::size_t(n));
     for (int c = 0; c < component_count; ++c) d.doubles(t.state.values(static_cast<component>(c)), "the state arrays");
     if (attitude) {
@@ -198,7 +205,8 @@ void decode(decoder& d, run_snapshot& s) {
     const std::string_view statuses = d.take(n, "the statuses");
     for (std::size_t i = 0; i < statuses.size(); ++i) {
         const auto status = static_cast<lane_status>(std::uint8_t(statuses[i]));
-        if (status != lane_status::ok && status != lane_status::nonfinite && status != lane_status::impact)
+        if (status != lane_status::ok && status != lane_status::nonfinite && status != lane_status::impact &&
+            sgp4_error_code(status) == 0)
             d.fail("object " + std::to_string(i) + " has status code " + std::to_string(std::uint8_t(statuses[i])));
         t.state.set_status(i, status);
     }

@@ -14,7 +14,7 @@
 namespace swarmprop::cli {
 
 // Bumped whenever the layout changes; a reader refuses every other version.
-inline constexpr std::uint32_t snapshot_format_version = 1;
+inline constexpr std::uint32_t snapshot_format_version = 2;  // 2: object names
 
 // The settings of the run, as the CLI took them.
 struct snapshot_run {

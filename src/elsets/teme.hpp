@@ -20,8 +20,9 @@ using vector3 = std::array<double, 3>;
 using matrix3 = std::array<std::array<double, 3>, 3>;
 
 // TT as a two-part Julian date from a two-part UTC one (ERFA's quasi-JD for
-// leap-second days); false where ERFA refuses the date (before 1960, or a
-// malformed JD). `dubious` (optional) is set for dates past the table's end.
+// leap-second days); false where ERFA refuses the date (a malformed JD).
+// `dubious` (optional) is set before 1960 (no UTC yet: TAI - UTC taken as 0)
+// and for dates past the table's end.
 bool utc_to_tt(double utc1, double utc2, double& tt1, double& tt2, bool* dubious = nullptr);
 
 // The rotation M with r_GCRS = M r_TEME at TT (tt1 + tt2).

@@ -42,6 +42,8 @@ int utf8_sequence_length(std::string_view text) noexcept {
     return length;
 }
 
+}  // namespace
+
 // Refuses what is plainly not a text file (an executable, a spreadsheet's
 // binary format, a compressed file) before it is split into lines, where it
 // would meet some other, misleading, complaint (a carriage return "inside
@@ -49,7 +51,7 @@ int utf8_sequence_length(std::string_view text) noexcept {
 // have most of their bytes NUL, other control bytes or not UTF-8; a text
 // file has at most a few (a stray NUL, an ESC, an ISO 8859-1 letter), which
 // the later checks name where they are.
-void check_text_file(std::string_view text, const std::string& source) {
+void check_text_file(std::string_view text, const std::string& source, std::string_view expected) {
     if (text.starts_with("\xFF\xFE") || text.starts_with("\xFE\xFF")) {
         throw input_error(source + ": the file is UTF-16 text (it starts with a UTF-16 byte-order mark); " +
                           "save it as UTF-8");
@@ -76,11 +78,9 @@ void check_text_file(std::string_view text, const std::string& source) {
     if (odd * 10 > sample.size()) {
         throw input_error(source + ": not a text file: " + std::to_string(odd) + " of its first " +
                           std::to_string(sample.size()) +
-                          " bytes are NUL, other control bytes or not UTF-8; expected CSV text");
+                          " bytes are NUL, other control bytes or not UTF-8; expected " + std::string(expected));
     }
 }
-
-}  // namespace
 
 csv_record_reader::csv_record_reader(std::string_view text, std::string_view source_name)
     : m_text(text), m_source(source_name) {

@@ -8,6 +8,12 @@
 
 namespace swarmprop::detail {
 
+// Throws input_error naming `source` for text that is plainly not a text
+// file (over a tenth of the first 4 KiB NUL, other control bytes or not
+// UTF-8; the message ends "expected " + `expected`) or is UTF-16. Every
+// reader of text input calls it first (csv_record_reader does).
+void check_text_file(std::string_view text, const std::string& source, std::string_view expected = "CSV text");
+
 struct csv_record {
     std::size_t line = 0;             // 1-based line of the record in its source
     std::vector<std::string> fields;  // unquoted; unquoted fields are also trimmed

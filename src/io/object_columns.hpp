@@ -12,6 +12,9 @@
 namespace swarmprop::detail {
 
 inline constexpr std::string_view id_column_name = "id";
+// Optional text: the object's name (an element set's OBJECT_NAME), carried
+// from input to output; written right after `id`.
+inline constexpr std::string_view name_column_name = "name";
 
 struct numeric_column {
     std::string_view name;

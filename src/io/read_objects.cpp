@@ -47,6 +47,7 @@ std::string required_column_list() {
 // Where each understood column is in the file, from the header row.
 struct column_layout {
     std::size_t id = 0;
+    std::optional<std::size_t> name;
     std::array<std::optional<std::size_t>, numeric_count> numeric{};
     std::array<std::optional<std::size_t>, attitude_count> attitude{};
     bool has_attitude = false;
@@ -101,6 +102,10 @@ private:
             }
             if (name == detail::id_column_name) {
                 id_index = i;
+                continue;
+            }
+            if (name == detail::name_column_name) {
+                m_layout.name = i;
                 continue;
             }
             bool known = false;
@@ -188,6 +193,7 @@ private:
         check_outside_earth(row.line, id, values);
         if (m_layout.has_attitude) read_attitude(row, id);
         m_ids.push_back(id);
+        if (m_layout.name) m_names.push_back(row.fields[*m_layout.name]);
         m_lines.push_back(row.line);
     }
 
@@ -286,6 +292,7 @@ private:
             }
         }
         table.ids = std::move(m_ids);
+        table.names = std::move(m_names);
         table.source_lines = std::move(m_lines);
         table.ignored_columns = std::move(m_ignored);
         return table;
@@ -296,6 +303,7 @@ private:
     std::vector<std::string> m_ignored;
     std::unordered_map<std::string, std::size_t> m_first_line;
     std::vector<std::string> m_ids;
+    std::vector<std::string> m_names;
     std::vector<std::size_t> m_lines;
     std::array<std::vector<double>, numeric_count> m_values;
     std::vector<std::array<double, attitude_count>> m_attitude_rows;

@@ -24,12 +24,23 @@ constexpr component written_components[] = {component::x,  component::y,  compon
 constexpr std::size_t flush_bytes = std::size_t{1} << 20;
 
 void check_arguments(std::span<const std::string> ids, const swarm_state& state,
-                     std::span<const named_column> extra_columns) {
+                     std::span<const named_column> extra_columns, std::span<const std::string> object_names) {
     if (ids.size() != state.size()) {
         throw input_error("write_objects_csv: " + std::to_string(ids.size()) + " ids for " +
                           std::to_string(state.size()) + " objects");
     }
+    if (!object_names.empty() && object_names.size() != state.size()) {
+        throw input_error("write_objects_csv: " + std::to_string(object_names.size()) + " names for " +
+                          std::to_string(state.size()) + " objects");
+    }
+    for (std::size_t i = 0; i < object_names.size(); ++i) {
+        if (object_names[i].find_first_of("\r\n") != std::string::npos) {
+            throw input_error("write_objects_csv: the name of object " + std::to_string(i) +
+                              " contains a line break");
+        }
+    }
     std::unordered_set<std::string> names;
+    if (!object_names.empty()) names.emplace(detail::name_column_name);
     for (const std::string_view name : detail::written_state_columns) names.emplace(name);
     names.emplace(detail::status_column_name);
     names.emplace(detail::stabilised_steps_column_name);
@@ -67,15 +78,26 @@ void append_count(std::string& buffer, double count) {
     buffer.append(text, end);
 }
 
+// A value that is not finite has no meaning as a state (an object SGP4
+// refused holds NaN): an empty field, the files' "no value".
+void append_value(std::string& buffer, double value) {
+    if (std::isfinite(value)) detail::append_double(buffer, value);
+}
+
 // Produces the text in pieces; `sink(std::string_view)` receives each piece.
 template <class Sink>
 void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state,
-                      std::span<const named_column> extra_columns, double time_origin, Sink&& sink) {
+                      std::span<const named_column> extra_columns, double time_origin,
+                      std::span<const std::string> names, Sink&& sink) {
     std::string buffer;
     buffer.reserve(flush_bytes + 4096);
     for (std::size_t c = 0; c < detail::written_state_columns.size(); ++c) {
         if (c > 0) buffer.push_back(',');
         buffer.append(detail::written_state_columns[c]);
+        if (c == 0 && !names.empty()) {
+            buffer.push_back(',');
+            buffer.append(detail::name_column_name);
+        }
     }
     const bool attitude = state.has_attitude_arrays();
     if (attitude) {
@@ -98,21 +120,26 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
 
     for (std::size_t lane = 0; lane < ids.size(); ++lane) {
         detail::append_field(buffer, ids[lane]);
+        if (!names.empty()) {
+            buffer.push_back(',');
+            // An empty name stays an empty field (append_field would quote it).
+            if (!names[lane].empty()) detail::append_field(buffer, names[lane]);
+        }
         for (const component c : written_components) {
             buffer.push_back(',');
-            detail::append_double(buffer, state.data(c)[lane]);
+            append_value(buffer, state.data(c)[lane]);
         }
         if (attitude) {
             // An object without attitude gets empty fields (the reader's "none").
             const bool has = state.has_attitude(lane);
             for (int c = 0; c < attitude_component_count; ++c) {
                 buffer.push_back(',');
-                if (has) detail::append_double(buffer, state.data(static_cast<attitude_component>(c))[lane]);
+                if (has) append_value(buffer, state.data(static_cast<attitude_component>(c))[lane]);
             }
         }
         for (const named_column& column : extra_columns) {
             buffer.push_back(',');
-            detail::append_double(buffer, column.values[lane]);
+            append_value(buffer, column.values[lane]);
         }
         buffer.push_back(',');
         append_count(buffer, state.data(component::stabilised_steps)[lane]);
@@ -133,20 +160,21 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
 }  // namespace
 
 std::string format_objects_csv(std::span<const std::string> ids, const swarm_state& state,
-                               std::span<const named_column> extra_columns, double time_origin) {
-    check_arguments(ids, state, extra_columns);
+                               std::span<const named_column> extra_columns, double time_origin,
+                               std::span<const std::string> names) {
+    check_arguments(ids, state, extra_columns, names);
     std::string text;
-    emit_objects_csv(ids, state, extra_columns, time_origin,
+    emit_objects_csv(ids, state, extra_columns, time_origin, names,
                      [&](std::string_view piece) { text.append(piece); });
     return text;
 }
 
 void write_objects_csv(const std::filesystem::path& path, std::span<const std::string> ids,
                        const swarm_state& state, std::span<const named_column> extra_columns,
-                       double time_origin) {
-    check_arguments(ids, state, extra_columns);
+                       double time_origin, std::span<const std::string> names) {
+    check_arguments(ids, state, extra_columns, names);
     detail::atomic_file file(path);
-    emit_objects_csv(ids, state, extra_columns, time_origin,
+    emit_objects_csv(ids, state, extra_columns, time_origin, names,
                      [&](std::string_view piece) { file.write(piece); });
     file.commit();
 }
