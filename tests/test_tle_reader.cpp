@@ -150,3 +150,23 @@ TEST_CASE("tle: bad element sets are named by file, line and field; the rest are
         CHECK(mentions(r, 3, "x.tle:11: name line \"LAST NAME\" is not followed by a line 1 (end of file)"));
     }
 }
+
+TEST_CASE("tle: the columns between the fields are blank", "[tle]") {
+    // Mean motion one column early ("15.5..." from column 52): read by its
+    // columns it would be 5.5 rev/day, so the separator must be blank.
+    std::string shifted = line2.substr(0, 51) + "10.82419157413667";
+    shifted.resize(69, '0');
+    const tle_read_result r = parse_tle_file(line1 + "\n" + edited(shifted, 69, "0") + "\n", "s.tle");
+    CHECK(r.elsets.empty());
+    CHECK(mentions(r, 0, "s.tle:2: column 52 (columns 52-52) is \"1\"; expected a blank"));
+    for (const std::size_t column : {9, 33, 44, 53, 62, 64}) {
+        INFO("line 1, column " << column);
+        const tle_read_result bad = parse_tle_file(edited(line1, column, "7") + "\n" + line2 + "\n", "b.tle");
+        CHECK(mentions(bad, 0, "b.tle:1: column " + std::to_string(column)));
+    }
+    for (const std::size_t column : {8, 17, 26, 34, 43}) {
+        INFO("line 2, column " << column);
+        const tle_read_result bad = parse_tle_file(line1 + "\n" + edited(line2, column, "7") + "\n", "b.tle");
+        CHECK(mentions(bad, 0, "b.tle:2: column " + std::to_string(column)));
+    }
+}

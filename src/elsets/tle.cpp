@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "io/message_text.hpp"
@@ -127,12 +128,17 @@ public:
         return number;
     }
 
-    void check_shape(char number, bool verify_checksum) const {
+    // `blanks`: the columns between the fields, which must be blank
+    // (Spacetrack Report No. 3 sec. 12): a line shifted by one column would
+    // otherwise read as other numbers (a mean motion of 5.5 for 15.5).
+    void check_shape(char number, bool verify_checksum, std::span<const std::size_t> blanks) const {
         if (m_text.size() != tle_line_length) {
             fail("line " + std::string(1, number) + " has " + std::to_string(m_text.size()) + " columns; a TLE line has " +
                  std::to_string(tle_line_length));
         }
-        if (m_text[1] != ' ') bad_field("column 2", 2, 2, "a blank");
+        for (const std::size_t column : blanks) {
+            if (m_text[column - 1] != ' ') bad_field("column " + std::to_string(column), column, column, "a blank");
+        }
         const char check = m_text[68];
         if (!is_digit(check)) bad_field("checksum", 69, 69, "a digit");
         const int computed = tle_checksum(m_text);
@@ -157,13 +163,16 @@ double julian_date_of_january_0(int year) {
     return 1721424.5 + static_cast<double>(days_before);  // 2000: 2451543.5
 }
 
+constexpr std::size_t line1_blanks[] = {2, 9, 33, 44, 53, 62, 64};
+constexpr std::size_t line2_blanks[] = {2, 8, 17, 26, 34, 43, 52};
+
 tle_elset parse_set(std::string_view source, std::string_view name, std::size_t line1_number, std::string_view line1,
                     std::size_t line2_number, std::string_view line2, const tle_options& options) {
     tle_elset set;
     set.name = std::string(name);
     set.line = line1_number;
     const element_parser p1(source, line1_number, line1);
-    p1.check_shape('1', options.verify_checksums);
+    p1.check_shape('1', options.verify_checksums, line1_blanks);
     set.catalog_number = p1.catalog("catalogue number");
     const char classification = line1[7];
     if (classification != 'U' && classification != 'C' && classification != 'S' && classification != ' ') {
@@ -187,7 +196,7 @@ tle_elset parse_set(std::string_view source, std::string_view name, std::size_t 
     set.element_number = static_cast<int>(p1.integer("element set number", 65, 68, true));
 
     const element_parser p2(source, line2_number, line2);
-    p2.check_shape('2', options.verify_checksums);
+    p2.check_shape('2', options.verify_checksums, line2_blanks);
     const std::uint32_t number2 = p2.catalog("catalogue number");
     if (number2 != set.catalog_number) {
         p2.fail("catalogue number (columns 3-7) " + abridged(columns(line2, 3, 7), "\"") + " is not line 1's " +
