@@ -7,19 +7,24 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli_process.hpp"
+#include "population.hpp"
 #include "elsets/sgp4.hpp"
 #include "elsets/teme.hpp"
 #include "elsets/tle.hpp"
 #include "scratch_files.hpp"
 #include "swarmprop/element_sets.hpp"
 #include "swarmprop/io.hpp"
+#include "swarmprop/isa.hpp"
+#include "swarmprop/methods.hpp"
 #include "swarmprop/propagator.hpp"
 
 using namespace swarmprop;
@@ -413,4 +418,46 @@ TEST_CASE("elset input: a resumed run writes the names and statuses of one never
     CHECK(test::file_bytes(c.dir / "resumed.csv") == c.output);
     CHECK_THAT(resumed.out, Contains("failed objects:  1") && Contains("sgp4_decayed"));
     CHECK_THAT(resumed.err, !Contains("note:"));
+}
+
+TEST_CASE("elset input: a refused lane (NaN, sgp4 status) leaves every other lane's bits alone", "[elset_input]") {
+    // The kernels compute frozen lanes masked, batch by batch: a NaN state
+    // there must not reach a neighbour through any branch (Encke's mode
+    // choice, Kepler's iteration count, the block checks), on any ISA.
+    const swarm_state init = test::mixed_population(40);
+    swarm_state refused = init;
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const std::size_t lane : {3, 17, 30}) {
+        refused.set_lane(lane, Eigen::Vector3d::Constant(nan), Eigen::Vector3d::Constant(nan));
+        refused.set_status(lane, lane_status::sgp4_decayed);
+    }
+    for (const isa which : supported_isas()) {
+        for (const method_info& m : method_registry()) {
+            for (const stabilise_mode mode : {stabilise_mode::automatic, stabilise_mode::always}) {
+                INFO(isa_name(which) << " " << m.name << " " << stabilise_mode_name(mode));
+                propagator_options options;
+                options.method = m.id;
+                options.kernel_isa = which;
+                options.stabilise = mode;
+                options.threads = 1;
+                swarm_state clean = init, dirty = refused;
+                const propagator engine(options);
+                engine.propagate(clean, 0.0, 1200.0, 60.0);
+                const propagation_summary summary = engine.propagate(dirty, 0.0, 1200.0, 60.0);
+                CHECK(summary.lanes_failed == 0);
+                for (std::size_t i = 0; i < init.size(); ++i) {
+                    if (i == 3 || i == 17 || i == 30) {
+                        CHECK(dirty.status(i) == lane_status::sgp4_decayed);
+                        CHECK(std::isnan(dirty.data(component::x)[i]));
+                        continue;
+                    }
+                    CHECK(dirty.status(i) == clean.status(i));
+                    for (int c = 0; c < 6; ++c) {
+                        const auto comp = static_cast<component>(c);
+                        CHECK(std::memcmp(dirty.data(comp) + i, clean.data(comp) + i, sizeof(double)) == 0);
+                    }
+                }
+            }
+        }
+    }
 }
