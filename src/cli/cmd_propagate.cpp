@@ -152,7 +152,7 @@ int run_propagate(arguments args) {
     const parsed_options options = parse_options(args, propagate_option_specs());
     if (options.help_requested()) {
         std::fputs(format_help("swarmprop propagate --input IN --output OUT.csv --method NAME --step S "
-                               "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
+                               "--duration D\n       [--input-format FORMAT] [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
                                "       [--stabilise auto|off|always] [--stabilise-threshold X] [--gravity-gradient on|off]\n"
                                "       [--checkpoint FILE --checkpoint-every T]\n"
                                "   or: swarmprop propagate --resume FILE --output OUT.csv [--threads N] [--checkpoint FILE]",
@@ -161,14 +161,15 @@ int run_propagate(arguments args) {
                                "attitude columns have their orientation and angular velocity advanced with the\n"
                                "orbit by the same method (SPEC section 5). IN is our CSV or element sets (TLE,\n"
                                "OMM KVN/XML/JSON/CSV), which SGP4 takes from their epochs to the start; without\n"
-                               "--epoch they start at the latest element-set epoch. Objects that fail\n"
-                               "(impact, non-finite state) are frozen at their last good state and written with\n"
-                               "their status. With --checkpoint, a snapshot of the run replaces FILE after the\n"
-                               "first step ending at or after each multiple of T simulated seconds; --resume\n"
-                               "FILE goes on from it and writes the output a run never interrupted writes, byte\n"
-                               "for byte. Exit status: 0 on success (also with failed objects), 2 for a bad\n"
-                               "command line, input file or snapshot, 1 when writing fails; on any error OUT.csv\n"
-                               "is not created and an existing one is left as it was.",
+                               "--epoch they start at the latest element-set epoch. Objects that fail (impact,\n"
+                               "non-finite state) are frozen at their last good state, those SGP4 refuses have\n"
+                               "none; all are written with their status. With --checkpoint, a snapshot of the\n"
+                               "run replaces FILE after the first step ending at or after each multiple of T\n"
+                               "simulated seconds; --resume FILE goes on from it and writes the output a run\n"
+                               "never interrupted writes, byte for byte. Exit status: 0 on success (also with\n"
+                               "failed objects), 2 for a bad command line, input file or snapshot, 1 when\n"
+                               "writing fails; on any error OUT.csv is not created and an existing one is left\n"
+                               "as it was.",
                                propagate_option_specs())
                        .c_str(),
                    stdout);

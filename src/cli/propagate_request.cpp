@@ -28,7 +28,7 @@ constexpr option_spec specs[] = {
     {"input-format", "FORMAT", "the input's format instead of its content's: csv, tle, omm-kvn, omm-xml, omm-json "
      "or omm-csv"},
     {"output", "OUT.csv",
-     "final states (id,x,y,z,vx,vy,vz[,attitude],stabilised_steps,status,t_event); replaced atomically", true},
+     "final states (id[,name],x,y,z,vx,vy,vz[,attitude],stabilised_steps,status,t_event); replaced atomically", true},
     {"method", "NAME", "integration method; `swarmprop methods` lists them"},
     {"step", "SECONDS", "step length, > 0"},
     {"duration", "SECONDS", "time to propagate, > 0; a remainder shortens the last step"},
