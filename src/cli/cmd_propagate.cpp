@@ -176,6 +176,7 @@ int run_propagate(arguments args) {
         return exit_ok;
     }
     propagate_request request = parse_request(options);
+    input_format_option(options);  // checked with the other options, also for --resume
     run_snapshot snapshot;
     if (!request.resume.empty()) {
         snapshot = read_snapshot(request.resume);
