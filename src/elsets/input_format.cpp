@@ -113,7 +113,7 @@ input_format detect_input_format(std::string_view text, std::string_view source)
     if (ours) return input_format::objects_csv;
     if (omm) return input_format::omm_csv;
     throw input_error(where + ": cannot tell the input format from the first line " + detail::abridged(lines[0], "\"") +
-                      ": expected our CSV header (an `id` column), a TLE (line 1 and line 2, a name line before them "
+                      ": expected our CSV header (our columns id, x, ...), a TLE (line 1 and line 2, a name line before them "
                       "or not), CCSDS_OMM_VERS (OMM KVN), XML (<ndm> or <omm>), JSON ([ or {) or an OMM CSV header "
                       "(NORAD_CAT_ID, EPOCH, MEAN_MOTION ...); --input-format csv|tle|omm-kvn|omm-xml|omm-json|omm-csv "
                       "names it");
