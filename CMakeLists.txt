@@ -80,7 +80,10 @@ target_link_libraries(swarmprop_internal PUBLIC Eigen3::Eigen TBB::tbb PkgConfig
 
 # The command-line tool.
 file(GLOB SWARMPROP_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
-add_executable(swarmprop_cli ${SWARMPROP_CLI_SOURCES}
+# src/io/csv_text.cpp: the CSV number and field formatting of the library's
+# writers (hidden there), compiled in again so that the trajectory CSV writes
+# the very bytes of the final-state CSV.
+add_executable(swarmprop_cli ${SWARMPROP_CLI_SOURCES} ${PROJECT_SOURCE_DIR}/src/io/csv_text.cpp
   $<TARGET_OBJECTS:swarmprop_study_objects> $<TARGET_OBJECTS:swarmprop_atomic_file>)
 set_target_properties(swarmprop_cli PROPERTIES OUTPUT_NAME swarmprop
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -97,7 +100,8 @@ add_custom_target(swarmprop_source_id
   COMMENT "source identity for checkpoint snapshots")
 add_dependencies(swarmprop_cli swarmprop_source_id)
 target_include_directories(swarmprop_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(swarmprop_cli PRIVATE swarmprop TBB::tbb)
+# ERFA: the OEM's calendar dates; HDF5: the .h5 trajectories.
+target_link_libraries(swarmprop_cli PRIVATE swarmprop TBB::tbb PkgConfig::SWARMPROP_ERFA PkgConfig::SWARMPROP_HDF5)
 if(BUILD_SHARED_LIBS)
   set_target_properties(swarmprop_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 endif()

@@ -23,8 +23,10 @@ jobs=$(nproc)
 # python3-sgp4: test data only - tests/test_sgp4_verification.cpp reads the
 # SGP4 verification set (SGP4-VER.TLE, tcppver.out) from the installed package;
 # nothing links or runs its code.
+# libhdf5-dev: the CLI's .h5 trajectories; python3-h5py: the test that checks
+# h5py reads them.
 packages=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libxsimd-dev liberfa-dev
-          libbenchmark-dev catch2 python3-matplotlib python3-sgp4 libpugixml-dev)
+          libbenchmark-dev catch2 python3-matplotlib python3-sgp4 libpugixml-dev libhdf5-dev python3-h5py)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -8,7 +8,8 @@ target_compile_options(swarmprop_tests PRIVATE -ffp-contract=off -Wall -Wextra)
 target_include_directories(swarmprop_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 # The static twin of the library: the tests reach internal functions too (the
 # CLI tests and the consumer project exercise the shared library).
-target_link_libraries(swarmprop_tests PRIVATE swarmprop_internal Catch2::Catch2)
+# HDF5: test_trajectory_output.cpp reads the CLI's .h5 files back.
+target_link_libraries(swarmprop_tests PRIVATE swarmprop_internal Catch2::Catch2 PkgConfig::SWARMPROP_HDF5)
 target_compile_definitions(swarmprop_tests PRIVATE
   SWARMPROP_CLI_PATH="$<TARGET_FILE:swarmprop_cli>"
   SWARMPROP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -18,8 +18,10 @@
 #include "cli/checkpoint_schedule.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/progress_meter.hpp"
 #include "cli/propagate_request.hpp"
 #include "cli/snapshot_file.hpp"
+#include "cli/trajectory_run.hpp"
 #include "io/message_text.hpp"
 #include "swarmprop/force_model.hpp"
 #include "swarmprop/io.hpp"
@@ -138,7 +140,13 @@ void print_summary(const propagate_request& request, const object_table& table, 
                      "swarmprop propagate: note: the propagator reported %zu failed lanes, %zu have a non-ok status\n",
                      progress.lanes_failed, failed);
     }
-    summary_line("output", request.output.string());
+    const trajectory_request& tr = request.trajectory;
+    summary_line("output", request.output.string() +
+                               (tr.sampled ? std::string(" (trajectory, ") + trajectory_format_name(tr.format) + ", " +
+                                                 std::to_string(sample_count(progress.steps_total, tr.steps_per_sample)) +
+                                                 " samples every " + format("%.17g", tr.output_step) + " s, frame " +
+                                                 output_frame_name(tr.frame) + ")"
+                                           : std::string()));
 }
 
 }  // namespace
@@ -150,6 +158,7 @@ int run_propagate(arguments args) {
                                "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
                                "       [--stabilise auto|off|always] [--stabilise-threshold X] [--gravity-gradient on|off]\n"
                                "       [--checkpoint FILE --checkpoint-every T]\n"
+                               "       [--output-step DT [--output-format csv|oem|h5] [--frame gcrs|teme|itrs]]\n"
                                "   or: swarmprop propagate --resume FILE --output OUT.csv [--threads N] [--checkpoint FILE]",
                                "Propagates every object of IN.csv from the epoch over D seconds in steps of S\n"
                                "seconds and writes the final states to OUT.csv in input order. Objects with\n"
@@ -161,7 +170,9 @@ int run_propagate(arguments args) {
                                "FILE goes on from it and writes the output a run never interrupted writes, byte\n"
                                "for byte. Exit status: 0 on success (also with failed objects), 2 for a bad\n"
                                "command line, input file or snapshot, 1 when writing fails; on any error OUT.csv\n"
-                               "is not created and an existing one is left as it was.",
+                               "is not created and an existing one is left as it was. With --output-step DT the\n"
+                               "output is a trajectory instead: every object at the start, every DT and at the\n"
+                               "end, as long CSV, CCSDS OEM or HDF5 (by the extension or --output-format).",
                                propagate_option_specs())
                        .c_str(),
                    stdout);
@@ -209,6 +220,12 @@ int run_propagate(arguments args) {
     progress.first_step = snapshot.steps_done;
     progress.lanes_failed = snapshot.lanes_failed;
     const auto start = std::chrono::steady_clock::now();
+    progress_meter meter(snapshot.objects.ids.size(), snapshot.steps_total, snapshot.steps_done);
+    if (request.trajectory.sampled) {
+        // --output-step: its own loop, stopping at the sample times (no checkpoints).
+        snapshot.lanes_failed += run_sampled(engine, snapshot.objects, request, snapshot.steps_total, meter);
+        snapshot.steps_done = snapshot.steps_total;
+    }
     while (snapshot.steps_done < snapshot.steps_total) {
         const std::size_t done = snapshot.steps_done;
         const std::size_t until = request.checkpoint.empty()
@@ -216,7 +233,7 @@ int run_propagate(arguments args) {
                                       : next_checkpoint(done, snapshot.steps_total, request.step,
                                                         request.checkpoint_every);
         const propagation_summary part =
-            engine.propagate_steps(snapshot.objects.state, 0.0, request.duration, request.step, done, until);
+            propagate_with_progress(engine, snapshot.objects.state, request.duration, request.step, done, until, meter);
         snapshot.steps_done = until;
         snapshot.lanes_failed += part.lanes_failed;
         if (until == snapshot.steps_total) break;
@@ -227,9 +244,10 @@ int run_propagate(arguments args) {
     }
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
     progress.lanes_failed = snapshot.lanes_failed;
+    meter.finish();
 
     const object_table& table = snapshot.objects;
-    write_objects_csv(request.output, table.ids, table.state);
+    if (!request.trajectory.sampled) write_objects_csv(request.output, table.ids, table.state);
     print_summary(request, table, engine, progress, wall.count());
     return exit_ok;
 }

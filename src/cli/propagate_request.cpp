@@ -44,6 +44,12 @@ constexpr option_spec specs[] = {
     {"resume", "FILE",
      "go on from a snapshot of --checkpoint: needs only --output; options given must match the snapshot; "
      "checkpoints go on into FILE"},
+    // Sampled trajectories (cli/trajectory_request.hpp).
+    {"output-step", "SECONDS",
+     "write a trajectory instead: each object's state at the start, every SECONDS (a multiple of --step) "
+     "and at the end, to --output as .csv, .oem (CCSDS OEM) or .h5 (HDF5)"},
+    {"output-format", "FORMAT", "with --output-step: csv, oem or h5 (default: from the --output extension)"},
+    {"frame", "FRAME", "with --output-step: gcrs (default), teme or itrs (Earth-fixed)"},
 };
 
 std::string valid_method_names() {
@@ -199,6 +205,10 @@ propagate_request parse_request(const parsed_options& options) {
         request.checkpoint = *checkpoint;
         check_checkpoint_path(request, "checkpoint");
     }
+    if (options.has("output-step") && (!request.checkpoint.empty() || !request.resume.empty()))
+        throw usage_error(std::string("--output-step: not with --") + (request.resume.empty() ? "checkpoint" : "resume") +
+                          " (a snapshot does not hold a trajectory written so far)");
+    request.trajectory = parse_trajectory_request(options, request.output, request.step);
     return request;
 }
 

@@ -9,6 +9,7 @@
 
 #include "cli/options.hpp"
 #include "cli/snapshot_file.hpp"
+#include "cli/trajectory_request.hpp"
 #include "swarmprop/propagator.hpp"
 
 namespace swarmprop::cli {
@@ -26,6 +27,7 @@ struct propagate_request {
     std::filesystem::path checkpoint;   // empty: no checkpoints
     double checkpoint_every = 0.0;      // simulated seconds
     std::filesystem::path resume;       // empty: a fresh run
+    trajectory_request trajectory;      // --output-step and its options
 };
 
 std::span<const option_spec> propagate_option_specs();

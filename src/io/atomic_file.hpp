@@ -31,6 +31,10 @@ public:
     // the target untouched, if any of them fails.
     void commit();
 
+    // The temporary's path, for a library that writes the file by name
+    // (HDF5): it may reopen and truncate it, but must close it before commit().
+    const std::filesystem::path& temp_path() const noexcept { return m_temp; }
+
 private:
     void discard() noexcept;
 
