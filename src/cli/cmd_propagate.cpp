@@ -60,6 +60,7 @@ struct run_progress {
     std::size_t lanes_failed = 0;  // lanes that left `ok`, since the first step of the run
     std::size_t checkpoints = 0;   // snapshots this process wrote
     double checkpoint_seconds = 0.0;
+    double trajectory_seconds = 0.0;  // --output-step: converting and writing the samples
 };
 
 void print_summary(const propagate_request& request, const object_table& table, const propagator& engine,
@@ -113,6 +114,16 @@ void print_summary(const propagate_request& request, const object_table& table, 
                                         request.checkpoint.string() + " (every " +
                                         format("%.17g", request.checkpoint_every) + " s simulated; " +
                                         format("%.3f", progress.checkpoint_seconds) + " s writing)");
+    if (request.trajectory.sampled) {
+        const double object_samples =
+            double(table.ids.size()) * double(sample_count(progress.steps_total, request.trajectory.steps_per_sample));
+        summary_line("trajectory", format("%.4g", object_samples) + " object-samples, " +
+                                       format("%.3f", progress.trajectory_seconds) + " s writing (" +
+                                       (progress.trajectory_seconds > 0.0
+                                            ? format("%.4g", object_samples / progress.trajectory_seconds)
+                                            : std::string("-")) +
+                                       " object-samples/s)");
+    }
     summary_line("wall time", format("%.3f", wall_seconds) + " s");
     summary_line("object-steps/s", wall_seconds > 0.0 ? format("%.4g", object_steps_here / wall_seconds) : "-");
 
@@ -223,7 +234,9 @@ int run_propagate(arguments args) {
     progress_meter meter(snapshot.objects.ids.size(), snapshot.steps_total, snapshot.steps_done);
     if (request.trajectory.sampled) {
         // --output-step: its own loop, stopping at the sample times (no checkpoints).
-        snapshot.lanes_failed += run_sampled(engine, snapshot.objects, request, snapshot.steps_total, meter);
+        const sampled_run sampled = run_sampled(engine, snapshot.objects, request, snapshot.steps_total, meter);
+        snapshot.lanes_failed += sampled.lanes_failed;
+        progress.trajectory_seconds = sampled.writing_seconds;
         snapshot.steps_done = snapshot.steps_total;
     }
     while (snapshot.steps_done < snapshot.steps_total) {

@@ -1,6 +1,7 @@
 #include "cli/trajectory_run.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <vector>
 
 #include "cli/cli_error.hpp"
@@ -11,7 +12,7 @@
 
 namespace swarmprop::cli {
 
-std::size_t run_sampled(const propagator& engine, object_table& table, const propagate_request& request,
+sampled_run run_sampled(const propagator& engine, object_table& table, const propagate_request& request,
                         std::size_t steps_total, progress_meter& meter) {
     const trajectory_request& tr = request.trajectory;
     swarm_state& state = table.state;
@@ -39,6 +40,13 @@ std::size_t run_sampled(const propagator& engine, object_table& table, const pro
     for (auto& c : columns) c.resize(n);
     constexpr component parts[6] = {component::x, component::y, component::z,
                                     component::vx, component::vy, component::vz};
+    sampled_run result;
+    result.samples = meta.samples;
+    const auto timed = [&](auto&& work) {
+        const auto start = std::chrono::steady_clock::now();
+        work();
+        result.writing_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     const auto emit = [&](std::size_t step_index) {
         // The grid's own times (propagate_steps: step k starts at k * step,
         // the last ends at the duration).
@@ -49,17 +57,17 @@ std::size_t run_sampled(const propagator& engine, object_table& table, const pro
         writer->sample({t, columns[0], columns[1], columns[2], columns[3], columns[4], columns[5], &state});
     };
 
-    std::size_t failed = 0;
-    emit(0);
+    timed([&] { emit(0); });
     std::size_t done = 0;
     for (std::size_t j = 1; j < meta.samples; ++j) {
         const std::size_t until = sample_step(j, steps_total, tr.steps_per_sample);
-        failed += propagate_with_progress(engine, state, request.duration, request.step, done, until, meter).lanes_failed;
+        result.lanes_failed +=
+            propagate_with_progress(engine, state, request.duration, request.step, done, until, meter).lanes_failed;
         done = until;
-        emit(done);
+        timed([&] { emit(done); });
     }
-    writer->commit();
-    return failed;
+    timed([&] { writer->commit(); });
+    return result;
 }
 
 }  // namespace swarmprop::cli

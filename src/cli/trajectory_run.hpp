@@ -13,10 +13,16 @@
 
 namespace swarmprop::cli {
 
-// Lanes that left `ok` during the run. Writes request.output (atomically, at
-// the end); throws usage_error for an input the format cannot take (attitude
-// in a frame other than GCRS), std::runtime_error when writing fails.
-std::size_t run_sampled(const propagator& engine, object_table& table, const propagate_request& request,
+struct sampled_run {
+    std::size_t lanes_failed = 0;   // lanes that left `ok` during the run
+    std::size_t samples = 0;
+    double writing_seconds = 0.0;   // frame conversion, writer calls and commit
+};
+
+// Writes request.output (atomically, at the end); throws usage_error for an
+// input the format cannot take (attitude in a frame other than GCRS),
+// std::runtime_error when writing fails.
+sampled_run run_sampled(const propagator& engine, object_table& table, const propagate_request& request,
                         std::size_t steps_total, progress_meter& meter);
 
 }  // namespace swarmprop::cli
