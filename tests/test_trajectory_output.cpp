@@ -12,13 +12,20 @@
 //     reads it;
 //   - --frame itrs: velocities are the time derivative of the positions
 //     (the Earth-rotation term is there), rotations keep |r|;
+//   - progress on a terminal only (a pseudo-terminal here);
 //   - bad options exit 2 with no file, a failing write exits 1 with no file
 //     and no temporary.
 #include <catch2/catch.hpp>
 
 #include <erfa.h>
+#include <fcntl.h>
 #include <hdf5.h>
+#include <pty.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -498,4 +505,86 @@ TEST_CASE("trajectory output: a failing write leaves no file and no temporary", 
         for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
         CHECK(entries == 1);  // in.csv
     }
+}
+
+namespace {
+
+// Runs the CLI in `dir` with stderr on a pseudo-terminal (stdout to a file)
+// and the environment without CI; returns what the terminal received.
+std::string run_on_terminal(const fs::path& dir, const std::vector<std::string>& args, int& exit_code) {
+    int master = -1, slave = -1;
+    REQUIRE(openpty(&master, &slave, nullptr, nullptr, nullptr) == 0);
+    std::vector<std::string> storage = {SWARMPROP_CLI_PATH};
+    storage.insert(storage.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& s : storage) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    std::vector<std::string> env_storage;
+    for (char** e = environ; *e; ++e)
+        if (!std::string_view(*e).starts_with("CI=")) env_storage.emplace_back(*e);
+    std::vector<char*> env;
+    for (std::string& s : env_storage) env.push_back(s.data());
+    env.push_back(nullptr);
+
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    const std::string out = (dir / "cli.stdout").string();
+    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, slave, 2);
+    posix_spawn_file_actions_addclose(&actions, master);
+    const std::string cwd = fs::current_path().string();
+    fs::current_path(dir);
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), env.data());
+    fs::current_path(cwd);
+    posix_spawn_file_actions_destroy(&actions);
+    close(slave);
+    REQUIRE(spawned == 0);
+    std::string received;
+    char buffer[4096];
+    for (;;) {
+        const ssize_t n = read(master, buffer, sizeof buffer);
+        if (n > 0) {
+            received.append(buffer, std::size_t(n));
+            continue;
+        }
+        if (n < 0 && errno == EINTR) continue;
+        break;  // EIO: the child closed its side
+    }
+    int status = 0;
+    REQUIRE(waitpid(pid, &status, 0) == pid);
+    close(master);
+    exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return received;
+}
+
+}  // namespace
+
+TEST_CASE("progress: shown on a terminal for a long run, never in a file", "[trajectory][slow]") {
+    const fs::path dir = test::fresh_scratch_dir("test_trajectory_output_tmp", "progress");
+    test::write_file_bytes(dir / "in.csv", test::file_bytes(fs::path(SWARMPROP_SOURCE_DIR) / "data/default_scenario.csv"));
+    // A few seconds: 3,584 objects x 1,500 steps with Moon and Sun.
+    const std::vector<std::string> args = {"propagate", "--input", "in.csv", "--output", "out.csv", "--method",
+                                           "rk4", "--step", "10", "--duration", "15000", "--threads", "1"};
+    int code = -1;
+    const std::string terminal = run_on_terminal(dir, args, code);
+    REQUIRE(code == 0);
+    const std::string summary = test::file_bytes(dir / "cli.stdout");
+    const std::string seconds = summary.substr(summary.find("wall time:") + 10);
+    INFO(terminal);
+    if (std::stod(seconds) > 3.0) {
+        CHECK_THAT(terminal, Contains("object-steps/s"));
+        CHECK_THAT(terminal, Contains(" left"));
+        CHECK_THAT(terminal, Contains("of 5.376e+06 object-steps"));
+        // Cleared before the summary: the line ends with erase-line.
+        CHECK(terminal.ends_with("\r\033[K"));
+    } else {
+        WARN("the run took under 3 s: the progress line is not due");
+    }
+    CHECK(summary.find('\033') == std::string::npos);
+    // The same run with stderr in a file: nothing on it.
+    const test::run_result piped = test::run_cli(dir, args);
+    CHECK(piped.exit_code == 0);
+    CHECK(piped.err.empty());
 }
