@@ -27,9 +27,12 @@ std::optional<output_frame> parse_output_frame(std::string_view name) noexcept {
 
 const char* output_frame_name(output_frame frame) noexcept {
     switch (frame) {
-        case output_frame::gcrs: return "gcrs";
-        case output_frame::teme: return "teme";
-        case output_frame::itrs: return "itrs";
+        case output_frame::gcrs:
+            return "gcrs";
+        case output_frame::teme:
+            return "teme";
+        case output_frame::itrs:
+            return "itrs";
     }
     return "?";
 }

@@ -91,8 +91,21 @@ csv_table read_csv(const fs::path& path) {
 }
 
 std::vector<std::string> base_args(const std::string& duration, const std::string& output) {
-    return {"propagate", "--input", "in.csv", "--output", output, "--method", "rk4", "--step", "10",
-            "--duration", duration, "--epoch", "2024-03-01T00:00:00", "--threads", "1"};
+    return {"propagate",
+            "--input",
+            "in.csv",
+            "--output",
+            output,
+            "--method",
+            "rk4",
+            "--step",
+            "10",
+            "--duration",
+            duration,
+            "--epoch",
+            "2024-03-01T00:00:00",
+            "--threads",
+            "1"};
 }
 
 std::vector<std::string> plus(std::vector<std::string> args, const std::vector<std::string>& more) {
@@ -289,7 +302,8 @@ TEST_CASE("trajectory OEM: reads back with its keywords, TT epochs, km and km/s"
             for (int c = 0; c < 6; ++c) {
                 const double metres = std::stod(row.at(state_columns[c]));
                 const double resolution = c < 3 ? 1e-6 : 1e-9;
-                CHECK(std::fabs(seg.states[s][c] * 1000.0 - metres) <= 0.5 * resolution + 1e-15 * std::fabs(metres));
+                CHECK(std::fabs(seg.states[s][c] * 1000.0 - metres) <=
+                      0.5 * resolution + 1e-15 * std::fabs(metres));
             }
         }
     }
@@ -374,8 +388,10 @@ TEST_CASE("trajectory HDF5: the CSV's doubles, chunked, with its attributes", "[
             CHECK(times[s] == std::stod(row.at("t")));
             CHECK(std::string(ids[i]) == row.at("id"));
             // 17 significant digits read back to the same double.
-            for (int c = 0; c < 6; ++c) CHECK(values[(s * objects + i) * 6 + c] == std::stod(row.at(state_columns[c])));
-            CHECK(std::string(lane_status_name(static_cast<lane_status>(codes[s * objects + i]))) == row.at("status"));
+            for (int c = 0; c < 6; ++c)
+                CHECK(values[(s * objects + i) * 6 + c] == std::stod(row.at(state_columns[c])));
+            CHECK(std::string(lane_status_name(static_cast<lane_status>(codes[s * objects + i]))) ==
+                  row.at("status"));
         }
     }
     const hid_t space = H5Dget_space(id);
@@ -390,14 +406,15 @@ TEST_CASE("trajectory HDF5: the CSV's doubles, chunked, with its attributes", "[
         WARN("python3-h5py is not installed: the h5py read is not checked");
         return;
     }
-    const std::string script = "import h5py,sys\n"
-                               "f = h5py.File(sys.argv[1], 'r')\n"
-                               "s = f['state']\n"
-                               "print(s.shape[0], s.shape[1], s.shape[2], repr(float(s[6, 0, 3])), "
-                               "f['id'][0].decode(), f.attrs['frame'])\n";
+    const std::string script =
+        "import h5py,sys\n"
+        "f = h5py.File(sys.argv[1], 'r')\n"
+        "s = f['state']\n"
+        "print(s.shape[0], s.shape[1], s.shape[2], repr(float(s[6, 0, 3])), "
+        "f['id'][0].decode(), f.attrs['frame'])\n";
     test::write_file_bytes(dir / "read.py", script);
-    const std::string command = "/usr/bin/python3 " + (dir / "read.py").string() + " " + (dir / "traj.h5").string() +
-                                " > " + (dir / "h5py.out").string();
+    const std::string command = "/usr/bin/python3 " + (dir / "read.py").string() + " " +
+                                (dir / "traj.h5").string() + " > " + (dir / "h5py.out").string();
     REQUIRE(std::system(command.c_str()) == 0);
     std::istringstream out(test::file_bytes(dir / "h5py.out"));
     std::size_t d0, d1, d2;
@@ -431,10 +448,13 @@ TEST_CASE("trajectory frames: ITRS velocity is the derivative of ITRS position",
     const std::size_t objects = 5, samples = 21;
     REQUIRE(itrs.rows.size() == objects * samples);
     const auto vec = [](const std::map<std::string, std::string>& row, int first) {
-        return std::array<double, 3>{std::stod(row.at(state_columns[first])), std::stod(row.at(state_columns[first + 1])),
+        return std::array<double, 3>{std::stod(row.at(state_columns[first])),
+                                     std::stod(row.at(state_columns[first + 1])),
                                      std::stod(row.at(state_columns[first + 2]))};
     };
-    const auto norm = [](const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); };
+    const auto norm = [](const std::array<double, 3>& v) {
+        return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    };
     for (std::size_t i = 0; i < objects - 1; ++i) {  // the faller is left out (it impacts)
         for (std::size_t s = 0; s < samples; ++s) {
             const auto& g = gcrs.rows[s * objects + i];
@@ -473,7 +493,8 @@ TEST_CASE("trajectory options: mistakes exit 2 and write nothing", "[trajectory]
         {{"--output-step", "60", "--frame", "icrs"}, "traj.csv", "--frame \"icrs\""},
         {{"--frame", "itrs"}, "traj.csv", "--frame itrs: applies to trajectories only"},
         {{"--output-format", "oem"}, "traj.csv", "--output-format oem: applies to trajectories only"},
-        {{"--output-step", "60", "--checkpoint", "ck.bin", "--checkpoint-every", "60"}, "traj.csv",
+        {{"--output-step", "60", "--checkpoint", "ck.bin", "--checkpoint-every", "60"},
+         "traj.csv",
          "--output-step: not with --checkpoint"},
     };
     for (const bad_case& c : cases) {
@@ -563,10 +584,12 @@ std::string run_on_terminal(const fs::path& dir, const std::vector<std::string>&
 
 TEST_CASE("progress: shown on a terminal for a long run, never in a file", "[trajectory][slow]") {
     const fs::path dir = test::fresh_scratch_dir("test_trajectory_output_tmp", "progress");
-    test::write_file_bytes(dir / "in.csv", test::file_bytes(fs::path(SWARMPROP_SOURCE_DIR) / "data/default_scenario.csv"));
+    test::write_file_bytes(dir / "in.csv",
+                           test::file_bytes(fs::path(SWARMPROP_SOURCE_DIR) / "data/default_scenario.csv"));
     // A few seconds: 3,584 objects x 1,500 steps with Moon and Sun.
-    const std::vector<std::string> args = {"propagate", "--input", "in.csv", "--output", "out.csv", "--method",
-                                           "rk4", "--step", "10", "--duration", "15000", "--threads", "1"};
+    const std::vector<std::string> args = {"propagate", "--input",   "in.csv", "--output", "out.csv",
+                                           "--method",  "rk4",       "--step", "10",       "--duration",
+                                           "15000",     "--threads", "1"};
     int code = -1;
     const std::string terminal = run_on_terminal(dir, args, code);
     REQUIRE(code == 0);

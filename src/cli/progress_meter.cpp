@@ -25,12 +25,16 @@ progress_meter::progress_meter(std::size_t objects, std::size_t steps_total, std
     : m_objects(objects), m_total(steps_total), m_first(first_step) {
     const char* ci = std::getenv("CI");
     m_enabled = ::isatty(STDERR_FILENO) == 1 && (ci == nullptr || *ci == '\0');
-    m_part = m_enabled ? std::max<std::size_t>(1, std::size_t(object_steps_per_part / double(std::max<std::size_t>(objects, 1))))
-                       : steps_total;
+    m_part = m_enabled
+                 ? std::max<std::size_t>(
+                       1, std::size_t(object_steps_per_part / double(std::max<std::size_t>(objects, 1))))
+                 : steps_total;
     m_start = m_last = std::chrono::steady_clock::now();
 }
 
-progress_meter::~progress_meter() { finish(); }
+progress_meter::~progress_meter() {
+    finish();
+}
 
 void progress_meter::finish() {
     if (m_shown) std::fputs("\r\033[K", stderr);
@@ -48,7 +52,8 @@ void progress_meter::update(std::size_t steps_done) {
     const double rate = done / elapsed;
     char remaining[32];
     clock_text(remaining, sizeof remaining, rate > 0.0 ? left / rate : 0.0);
-    std::fprintf(stderr, "\r\033[Kswarmprop: %.4g of %.4g object-steps (%.1f%%), %.3g object-steps/s, %s left",
+    std::fprintf(stderr,
+                 "\r\033[Kswarmprop: %.4g of %.4g object-steps (%.1f%%), %.3g object-steps/s, %s left",
                  double(m_objects) * double(steps_done), double(m_objects) * double(m_total),
                  100.0 * double(steps_done) / double(std::max<std::size_t>(m_total, 1)), rate, remaining);
     std::fflush(stderr);
@@ -56,7 +61,8 @@ void progress_meter::update(std::size_t steps_done) {
 }
 
 propagation_summary propagate_with_progress(const propagator& engine, swarm_state& state, double duration,
-                                            double step, std::size_t first, std::size_t last, progress_meter& meter) {
+                                            double step, std::size_t first, std::size_t last,
+                                            progress_meter& meter) {
     propagation_summary total;
     for (std::size_t done = first; done < last;) {
         const std::size_t until = std::min(last, done + meter.steps_per_part());

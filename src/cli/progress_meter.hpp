@@ -37,6 +37,7 @@ private:
 // engine.propagate_steps(state, 0, duration, step, first, last) in parts of
 // meter.steps_per_part() steps, updating the meter after each.
 propagation_summary propagate_with_progress(const propagator& engine, swarm_state& state, double duration,
-                                            double step, std::size_t first, std::size_t last, progress_meter& meter);
+                                            double step, std::size_t first, std::size_t last,
+                                            progress_meter& meter);
 
 }  // namespace swarmprop::cli

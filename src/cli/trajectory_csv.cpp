@@ -63,12 +63,14 @@ public:
                 const bool has = state.has_attitude(i);
                 for (int c = 0; c < attitude_component_count; ++c) {
                     m_buffer.push_back(',');
-                    if (has) detail::append_double(m_buffer, state.data(static_cast<attitude_component>(c))[i]);
+                    if (has)
+                        detail::append_double(m_buffer, state.data(static_cast<attitude_component>(c))[i]);
                 }
             }
             m_buffer.push_back(',');
             char text[24];
-            const auto end = std::to_chars(text, text + sizeof text, static_cast<std::uint64_t>(steps[i])).ptr;
+            const auto end =
+                std::to_chars(text, text + sizeof text, static_cast<std::uint64_t>(steps[i])).ptr;
             m_buffer.append(text, end);
             m_buffer.push_back(',');
             // The propagator's time axis starts at the run's start (t0 = 0).

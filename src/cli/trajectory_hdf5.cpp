@@ -78,13 +78,18 @@ void attribute_numbers(hid_t where, const char* name, std::span<const double> va
     check(H5Awrite(attr, H5T_NATIVE_DOUBLE, values.data()), std::string("attribute ") + name);
 }
 
-void attribute_number(hid_t where, const char* name, double value) { attribute_numbers(where, name, {&value, 1}); }
+void attribute_number(hid_t where, const char* name, double value) {
+    attribute_numbers(where, name, {&value, 1});
+}
 
 const char* frame_text(output_frame frame) {
     switch (frame) {
-        case output_frame::gcrs: return "GCRS";
-        case output_frame::teme: return "TEME";
-        case output_frame::itrs: return "ITRS (IAU 2006/2000A, no polar motion, UT1 = UTC)";
+        case output_frame::gcrs:
+            return "GCRS";
+        case output_frame::teme:
+            return "TEME";
+        case output_frame::itrs:
+            return "ITRS (IAU 2006/2000A, no polar motion, UT1 = UTC)";
     }
     return "?";
 }
@@ -106,8 +111,8 @@ public:
     void commit() override {
         m_spool.flush();
         {
-            handle file(H5Fcreate(m_file.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                        "the file");
+            handle file(H5Fcreate(m_file.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                        H5Fclose, "the file");
             write_attributes(file);
             write_times(file);
             write_ids(file);
@@ -137,8 +142,8 @@ private:
     void write_times(hid_t file) {
         const hsize_t n = m_times.size();
         handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, "/t space");
-        handle set(H5Dcreate2(file, "t", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
-                   "/t");
+        handle set(H5Dcreate2(file, "t", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                   H5Dclose, "/t");
         check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m_times.data()), "writing /t");
         attribute_text(set, "units", "s");
     }
@@ -149,7 +154,8 @@ private:
         check(H5Tset_size(type, H5T_VARIABLE), "string size");
         check(H5Tset_cset(type, H5T_CSET_UTF8), "string character set");
         handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, "/id space");
-        handle set(H5Dcreate2(file, "id", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose, "/id");
+        handle set(H5Dcreate2(file, "id", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+                   "/id");
         // In blocks: the pointer array stays small for a million objects.
         constexpr hsize_t block = 65536;
         std::vector<const char*> names;
@@ -158,7 +164,8 @@ private:
             names.clear();
             for (hsize_t i = first; i < first + count; ++i) names.push_back(m_meta.ids[i].c_str());
             handle file_space(H5Dget_space(set), H5Sclose, "/id selection");
-            check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &first, nullptr, &count, nullptr), "/id selection");
+            check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &first, nullptr, &count, nullptr),
+                  "/id selection");
             handle memory(H5Screate_simple(1, &count, nullptr), H5Sclose, "/id block");
             check(H5Dwrite(set, type, memory, file_space, H5P_DEFAULT, names.data()), "writing /id");
         }
@@ -176,17 +183,20 @@ private:
         handle state_space(H5Screate_simple(3, dims, max_dims), H5Sclose, "/state space");
         handle state_props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "/state properties");
         check(H5Pset_chunk(state_props, 3, chunk), "/state chunks");
-        handle state(H5Dcreate2(file, "state", H5T_IEEE_F64LE, state_space, H5P_DEFAULT, state_props, H5P_DEFAULT),
-                     H5Dclose, "/state");
+        handle state(
+            H5Dcreate2(file, "state", H5T_IEEE_F64LE, state_space, H5P_DEFAULT, state_props, H5P_DEFAULT),
+            H5Dclose, "/state");
         attribute_text(state, "units", "m, m/s");
         attribute_text(state, "columns", "x,y,z,vx,vy,vz");
 
         handle status_space(H5Screate_simple(2, dims, max_dims), H5Sclose, "/status space");
         handle status_props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "/status properties");
         check(H5Pset_chunk(status_props, 2, chunk), "/status chunks");
-        handle status(H5Dcreate2(file, "status", H5T_STD_U8LE, status_space, H5P_DEFAULT, status_props, H5P_DEFAULT),
-                      H5Dclose, "/status");
-        attribute_text(status, "codes", "0 ok, 1 nonfinite, 2 impact (the state is frozen at its last good step)");
+        handle status(
+            H5Dcreate2(file, "status", H5T_STD_U8LE, status_space, H5P_DEFAULT, status_props, H5P_DEFAULT),
+            H5Dclose, "/status");
+        attribute_text(status, "codes",
+                       "0 ok, 1 nonfinite, 2 impact (the state is frozen at its last good step)");
 
         std::vector<spool_record> records(co);
         std::vector<double> block(cs * co * 6);

@@ -41,17 +41,22 @@ constexpr std::size_t flush_bytes = std::size_t{1} << 20;
 
 const char* ref_frame(output_frame frame) {
     switch (frame) {
-        case output_frame::gcrs: return "GCRF";
-        case output_frame::teme: return "TEME";
-        case output_frame::itrs: return "ITRF";
+        case output_frame::gcrs:
+            return "GCRF";
+        case output_frame::teme:
+            return "TEME";
+        case output_frame::itrs:
+            return "ITRF";
     }
     return "?";
 }
 
 const char* frame_comment(output_frame frame) {
     switch (frame) {
-        case output_frame::gcrs: return "states in the GCRS (REF_FRAME GCRF), as the propagator computes them";
-        case output_frame::teme: return "states in TEME (IAU 1976/1980 precession-nutation, equation of the equinoxes)";
+        case output_frame::gcrs:
+            return "states in the GCRS (REF_FRAME GCRF), as the propagator computes them";
+        case output_frame::teme:
+            return "states in TEME (IAU 1976/1980 precession-nutation, equation of the equinoxes)";
         case output_frame::itrs:
             return "states in the ITRS (REF_FRAME ITRF): IAU 2006/2000A, no polar motion, UT1 = UTC";
     }
@@ -81,7 +86,8 @@ std::string utc_now_text() {
 // Fixed-point, locale-independent (std::to_chars).
 void append_fixed(std::string& out, double value, int decimals) {
     char text[64];
-    const auto [end, error] = std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, decimals);
+    const auto [end, error] =
+        std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, decimals);
     if (error != std::errc{}) throw std::runtime_error("OEM: a value too large to write");
     out.append(text, end);
 }
@@ -117,8 +123,10 @@ public:
         const std::size_t per_record = sizeof(spool_record);
         // Objects per block: all their samples within block_bytes; at least one,
         // whose samples are then read in parts.
-        const std::size_t block = std::max<std::size_t>(1, block_bytes / std::max<std::size_t>(1, samples * per_record));
-        const std::size_t part = std::max<std::size_t>(1, std::min(samples, block_bytes / (per_record * block)));
+        const std::size_t block =
+            std::max<std::size_t>(1, block_bytes / std::max<std::size_t>(1, samples * per_record));
+        const std::size_t part =
+            std::max<std::size_t>(1, std::min(samples, block_bytes / (per_record * block)));
         std::vector<spool_record> records(part * block);
         for (std::size_t o0 = 0; o0 < n; o0 += block) {
             const std::size_t nb = std::min(block, n - o0);
@@ -162,9 +170,9 @@ public:
 private:
     void write_header() {
         m_text += "CCSDS_OEM_VERS = 2.0\n";
-        m_text += "COMMENT swarmprop " + m_meta.method + ", step " + number(m_meta.step) + " s, samples every " +
-                  number(m_meta.output_step) + " s over " + number(m_meta.duration) + " s, bodies " +
-                  m_meta.force_model + "\n";
+        m_text += "COMMENT swarmprop " + m_meta.method + ", step " + number(m_meta.step) +
+                  " s, samples every " + number(m_meta.output_step) + " s over " + number(m_meta.duration) +
+                  " s, bodies " + m_meta.force_model + "\n";
         m_text += "COMMENT epoch " + m_meta.epoch_text + "; " + frame_comment(m_meta.frame) + "\n";
         m_text += "COMMENT a segment of an object that failed ends at its last sample with status ok\n";
         m_text += "CREATION_DATE = " + utc_now_text() + "\n";
@@ -206,7 +214,7 @@ private:
     detail::atomic_file m_file;
     trajectory_metadata m_meta;
     sample_spool m_spool;
-    std::vector<double> m_times;       // s after the start, one per sample
+    std::vector<double> m_times;        // s after the start, one per sample
     std::vector<std::string> m_epochs;  // their TT dates
     std::string m_text;
 };

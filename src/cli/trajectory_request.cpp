@@ -9,7 +9,6 @@ namespace swarmprop::cli {
 
 namespace {
 
-
 std::string lower(std::string text) {
     for (char& c : text) c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
     return text;
@@ -26,15 +25,18 @@ std::optional<trajectory_format> parse_format(const std::string& name) {
 
 const char* trajectory_format_name(trajectory_format format) noexcept {
     switch (format) {
-        case trajectory_format::csv: return "csv";
-        case trajectory_format::oem: return "oem";
-        case trajectory_format::hdf5: return "h5";
+        case trajectory_format::csv:
+            return "csv";
+        case trajectory_format::oem:
+            return "oem";
+        case trajectory_format::hdf5:
+            return "h5";
     }
     return "?";
 }
 
-trajectory_request parse_trajectory_request(const parsed_options& options, const std::filesystem::path& output,
-                                            double step) {
+trajectory_request parse_trajectory_request(const parsed_options& options,
+                                            const std::filesystem::path& output, double step) {
     trajectory_request request;
     const auto every = options.value("output-step");
     if (!every) {
@@ -68,9 +70,10 @@ trajectory_request parse_trajectory_request(const parsed_options& options, const
         const std::string ext = lower(output.extension().string());
         const auto format = ext.empty() ? std::nullopt : parse_format(ext.substr(1));
         if (!format)
-            throw usage_error("--output '" + output.string() +
-                              "': cannot tell the trajectory format from the extension; name it .csv, .oem or "
-                              ".h5, or give --output-format csv|oem|h5");
+            throw usage_error(
+                "--output '" + output.string() +
+                "': cannot tell the trajectory format from the extension; name it .csv, .oem or "
+                ".h5, or give --output-format csv|oem|h5");
         request.format = *format;
     }
     if (const auto name = options.value("frame")) {

@@ -32,8 +32,8 @@ struct trajectory_request {
 // rounding allowance), a format from --output-format or the output's
 // extension (.csv, .oem, .h5 / .hdf5), --frame and --output-format only with
 // --output-step.
-trajectory_request parse_trajectory_request(const parsed_options& options, const std::filesystem::path& output,
-                                            double step);
+trajectory_request parse_trajectory_request(const parsed_options& options,
+                                            const std::filesystem::path& output, double step);
 
 // The step indices at which samples are taken in a grid of `total` steps:
 // 0, m, 2m, ... below total, then total (m = steps_per_sample).

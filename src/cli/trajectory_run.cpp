@@ -38,14 +38,15 @@ sampled_run run_sampled(const propagator& engine, object_table& table, const pro
     const std::size_t n = table.ids.size();
     std::vector<double> columns[6];
     for (auto& c : columns) c.resize(n);
-    constexpr component parts[6] = {component::x, component::y, component::z,
+    constexpr component parts[6] = {component::x,  component::y,  component::z,
                                     component::vx, component::vy, component::vz};
     sampled_run result;
     result.samples = meta.samples;
     const auto timed = [&](auto&& work) {
         const auto start = std::chrono::steady_clock::now();
         work();
-        result.writing_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        result.writing_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     const auto emit = [&](std::size_t step_index) {
         // The grid's own times (propagate_steps: step k starts at k * step,
@@ -62,7 +63,8 @@ sampled_run run_sampled(const propagator& engine, object_table& table, const pro
     for (std::size_t j = 1; j < meta.samples; ++j) {
         const std::size_t until = sample_step(j, steps_total, tr.steps_per_sample);
         result.lanes_failed +=
-            propagate_with_progress(engine, state, request.duration, request.step, done, until, meter).lanes_failed;
+            propagate_with_progress(engine, state, request.duration, request.step, done, until, meter)
+                .lanes_failed;
         done = until;
         timed([&] { emit(done); });
     }

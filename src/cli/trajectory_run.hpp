@@ -14,9 +14,9 @@
 namespace swarmprop::cli {
 
 struct sampled_run {
-    std::size_t lanes_failed = 0;   // lanes that left `ok` during the run
+    std::size_t lanes_failed = 0;  // lanes that left `ok` during the run
     std::size_t samples = 0;
-    double writing_seconds = 0.0;   // frame conversion, writer calls and commit
+    double writing_seconds = 0.0;  // frame conversion, writer calls and commit
 };
 
 // Writes request.output (atomically, at the end); throws usage_error for an

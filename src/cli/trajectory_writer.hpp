@@ -23,15 +23,15 @@ namespace swarmprop::cli {
 // What a file says about the run besides the states.
 struct trajectory_metadata {
     std::span<const std::string> ids;
-    std::string epoch_text;             // as the summary shows it
+    std::string epoch_text;  // as the summary shows it
     double epoch_tt1 = 0.0, epoch_tt2 = 0.0;
     output_frame frame = output_frame::gcrs;
     std::string method;
-    double step = 0.0;                  // s
-    double output_step = 0.0;           // s
-    double duration = 0.0;              // s
-    std::string force_model;            // e.g. "earth,moon,sun"
-    std::size_t samples = 0;            // how many sample() calls will come
+    double step = 0.0;         // s
+    double output_step = 0.0;  // s
+    double duration = 0.0;     // s
+    std::string force_model;   // e.g. "earth,moon,sun"
+    std::size_t samples = 0;   // how many sample() calls will come
 };
 
 // One sample: time after the start (s) and six arrays of ids.size() values in
@@ -63,9 +63,12 @@ inline std::unique_ptr<trajectory_writer> make_trajectory_writer(trajectory_form
                                                                  const std::filesystem::path& path,
                                                                  const trajectory_metadata& meta) {
     switch (format) {
-        case trajectory_format::csv: return make_csv_trajectory_writer(path, meta);
-        case trajectory_format::oem: return make_oem_trajectory_writer(path, meta);
-        case trajectory_format::hdf5: return make_hdf5_trajectory_writer(path, meta);
+        case trajectory_format::csv:
+            return make_csv_trajectory_writer(path, meta);
+        case trajectory_format::oem:
+            return make_oem_trajectory_writer(path, meta);
+        case trajectory_format::hdf5:
+            return make_hdf5_trajectory_writer(path, meta);
     }
     return nullptr;
 }
