@@ -531,7 +531,7 @@ TEST_CASE("trajectory output: a failing write leaves no file and no temporary", 
 namespace {
 
 // Runs the CLI in `dir` with stderr on a pseudo-terminal (stdout to a file)
-// and the environment without CI; returns what the terminal received.
+// and the environment without CI, the line allowed at once; returns what the terminal received.
 std::string run_on_terminal(const fs::path& dir, const std::vector<std::string>& args, int& exit_code) {
     int master = -1, slave = -1;
     REQUIRE(openpty(&master, &slave, nullptr, nullptr, nullptr) == 0);
@@ -542,7 +542,10 @@ std::string run_on_terminal(const fs::path& dir, const std::vector<std::string>&
     argv.push_back(nullptr);
     std::vector<std::string> env_storage;
     for (char** e = environ; *e; ++e)
-        if (!std::string_view(*e).starts_with("CI=")) env_storage.emplace_back(*e);
+        if (!std::string_view(*e).starts_with("CI=") &&
+            !std::string_view(*e).starts_with("SWARMPROP_PROGRESS_AFTER="))
+            env_storage.emplace_back(*e);
+    env_storage.emplace_back("SWARMPROP_PROGRESS_AFTER=0");
     std::vector<char*> env;
     for (std::string& s : env_storage) env.push_back(s.data());
     env.push_back(nullptr);
@@ -582,29 +585,29 @@ std::string run_on_terminal(const fs::path& dir, const std::vector<std::string>&
 
 }  // namespace
 
-TEST_CASE("progress: shown on a terminal for a long run, never in a file", "[trajectory][slow]") {
+TEST_CASE("progress: shown on a terminal, never in a file", "[trajectory]") {
     const fs::path dir = test::fresh_scratch_dir("test_trajectory_output_tmp", "progress");
     test::write_file_bytes(dir / "in.csv",
                            test::file_bytes(fs::path(SWARMPROP_SOURCE_DIR) / "data/default_scenario.csv"));
-    // A few seconds: 3,584 objects x 1,500 steps with Moon and Sun.
-    const std::vector<std::string> args = {"propagate", "--input",   "in.csv", "--output", "out.csv",
-                                           "--method",  "rk4",       "--step", "10",       "--duration",
-                                           "15000",     "--threads", "1"};
+    // 3,584 objects x 600 steps: parts of 279 steps (1e6 object-steps), the
+    // line allowed at once (SWARMPROP_PROGRESS_AFTER=0, set by
+    // run_on_terminal), so the first part's end shows it whatever the
+    // machine's speed.
+    const std::vector<std::string> args = {"propagate", "--input",  "in.csv", "--output",  "out.csv",
+                                           "--method",  "rk4",      "--step", "10",        "--duration",
+                                           "6000",      "--bodies", "earth",  "--threads", "1"};
     int code = -1;
     const std::string terminal = run_on_terminal(dir, args, code);
     REQUIRE(code == 0);
     const std::string summary = test::file_bytes(dir / "cli.stdout");
-    const std::string seconds = summary.substr(summary.find("wall time:") + 10);
     INFO(terminal);
-    if (std::stod(seconds) > 3.0) {
-        CHECK_THAT(terminal, Contains("object-steps/s"));
-        CHECK_THAT(terminal, Contains(" left"));
-        CHECK_THAT(terminal, Contains("of 5.376e+06 object-steps"));
-        // Cleared before the summary: the line ends with erase-line.
-        CHECK(terminal.ends_with("\r\033[K"));
-    } else {
-        WARN("the run took under 3 s: the progress line is not due");
-    }
+    CHECK_THAT(terminal, Contains("object-steps/s"));
+    CHECK_THAT(terminal, Contains(" left"));
+    CHECK_THAT(terminal, Contains("of 2.15e+06 object-steps"));
+    // After the first part (279 of 600 steps), not only at the end.
+    CHECK_THAT(terminal, Contains("(46.5%)"));
+    // Cleared before the summary: the output ends with erase-line.
+    CHECK(terminal.ends_with("\r\033[K"));
     CHECK(summary.find('\033') == std::string::npos);
     // The same run with stderr in a file: nothing on it.
     const test::run_result piped = test::run_cli(dir, args);

@@ -10,9 +10,11 @@ namespace swarmprop::cli {
 
 namespace {
 
-// About 2e7 object-steps per part: tens of milliseconds at our rates, so the
-// parts cost nothing measurable and the line moves smoothly.
-constexpr double object_steps_per_part = 2e7;
+// About 1e6 object-steps per part: 0.1 to 1 s at the rates of
+// docs/performance.md (1e6 to 1e7 object-steps/s), so the line moves at
+// least every second or so, while the cost of a call (a scan of the lanes'
+// attitude, the time-span check, one TBB dispatch) stays far below a part's.
+constexpr double object_steps_per_part = 1e6;
 
 void clock_text(char* out, std::size_t size, double seconds) {
     const long s = long(std::max(0.0, seconds) + 0.5);
@@ -25,6 +27,13 @@ progress_meter::progress_meter(std::size_t objects, std::size_t steps_total, std
     : m_objects(objects), m_total(steps_total), m_first(first_step) {
     const char* ci = std::getenv("CI");
     m_enabled = ::isatty(STDERR_FILENO) == 1 && (ci == nullptr || *ci == '\0');
+    // SWARMPROP_PROGRESS_AFTER=SECONDS: when the line may first appear
+    // (default 2; the tests use 0 so as not to depend on the machine's speed).
+    if (const char* after = std::getenv("SWARMPROP_PROGRESS_AFTER")) {
+        char* end = nullptr;
+        const double value = std::strtod(after, &end);
+        if (end != after && *end == '\0' && value >= 0.0) m_after = value;
+    }
     m_part = m_enabled
                  ? std::max<std::size_t>(
                        1, std::size_t(object_steps_per_part / double(std::max<std::size_t>(objects, 1))))
@@ -45,7 +54,7 @@ void progress_meter::update(std::size_t steps_done) {
     if (!m_enabled) return;
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - m_start).count();
-    if (elapsed < 2.0 || std::chrono::duration<double>(now - m_last).count() < 0.5) return;
+    if (elapsed < m_after || (m_shown && std::chrono::duration<double>(now - m_last).count() < 0.5)) return;
     m_last = now;
     const double done = double(m_objects) * double(steps_done - m_first);
     const double left = double(m_objects) * double(m_total - steps_done);

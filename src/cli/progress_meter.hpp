@@ -1,7 +1,8 @@
 // Progress of a long run on a terminal (issue 21): objects x steps done, the
 // rate and the time left, on one line of stderr rewritten in place - only
 // when stderr is a terminal and the environment is not CI (CI set), never in
-// a pipe or a log, and only once the run has taken more than two seconds.
+// a pipe or a log, and only once the run has taken more than two seconds
+// (SWARMPROP_PROGRESS_AFTER=SECONDS changes that; at most two lines a second).
 #pragma once
 
 #include <chrono>
@@ -31,6 +32,7 @@ private:
     bool m_enabled = false;
     bool m_shown = false;
     std::size_t m_objects, m_total, m_first, m_part = 0;
+    double m_after = 2.0;  // s before the line may appear
     std::chrono::steady_clock::time_point m_start, m_last;
 };
 
