@@ -26,13 +26,16 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_process.hpp"
@@ -443,6 +446,10 @@ TEST_CASE("trajectory frames: ITRS velocity is the derivative of ITRS position",
     run_ok(dir, args("gcrs", "gcrs.csv"));
     run_ok(dir, args("itrs", "itrs.csv"));
     run_ok(dir, args("teme", "teme.csv"));
+    run_ok(dir, args("itrs", "itrs.oem"));
+    run_ok(dir, args("teme", "teme.oem"));
+    CHECK(read_oem(dir / "itrs.oem").segments.at(0).value("REF_FRAME") == "ITRF");
+    CHECK(read_oem(dir / "teme.oem").segments.at(0).value("REF_FRAME") == "TEME");
     const csv_table gcrs = read_csv(dir / "gcrs.csv"), itrs = read_csv(dir / "itrs.csv"),
                     teme = read_csv(dir / "teme.csv");
     const std::size_t objects = 5, samples = 21;
@@ -613,4 +620,30 @@ TEST_CASE("progress: shown on a terminal, never in a file", "[trajectory]") {
     const test::run_result piped = test::run_cli(dir, args);
     CHECK(piped.exit_code == 0);
     CHECK(piped.err.empty());
+}
+
+TEST_CASE("trajectory output: SIGTERM mid-run leaves no file and no scratch", "[trajectory]") {
+    const fs::path dir = test::fresh_scratch_dir("test_trajectory_output_tmp", "sigterm");
+    test::write_file_bytes(dir / "in.csv",
+                           test::file_bytes(fs::path(SWARMPROP_SOURCE_DIR) / "data/default_scenario.csv"));
+    for (const std::string name : {"traj.csv", "traj.oem", "traj.h5"}) {
+        CAPTURE(name);
+        // A day at 10 s with Moon and Sun: far longer than the wait below.
+        test::spawn_settings settings;
+        settings.default_signals = true;
+        const test::cli_process process =
+            test::start_cli(dir,
+                            {"propagate", "--input", "in.csv", "--output", name, "--method", "rk4", "--step",
+                             "10", "--duration", "86400", "--output-step", "60", "--threads", "1"},
+                            settings);
+        std::this_thread::sleep_for(std::chrono::milliseconds(700));
+        REQUIRE_FALSE(test::has_ended(process.pid));
+        kill(process.pid, SIGTERM);
+        const test::run_result r = test::finish_cli(process);
+        CHECK(r.signal == SIGTERM);
+        CHECK_THAT(r.err, Contains("no output written"));
+        std::vector<std::string> left;
+        for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+        CHECK(left == std::vector<std::string>{"in.csv"});
+    }
 }
