@@ -30,7 +30,7 @@ SWARMPROP_API const char* output_frame_name(output_frame frame) noexcept;
 //     Earth rotation angle, 2 pi * 1.00273781191135448 / 86400 rad/s (IERS
 //     Conventions 2010, eq. 5.15); the precession-nutation and polar motion
 //     rates (< 1e-11 rad/s) are neglected.
-// The spans must all have n elements.
+// The spans must all have n elements (input_error otherwise).
 SWARMPROP_API void convert_from_gcrs(output_frame frame, double epoch_tt1, double epoch_tt2, double t,
                                      std::span<double> x, std::span<double> y, std::span<double> z,
                                      std::span<double> vx, std::span<double> vy, std::span<double> vz);

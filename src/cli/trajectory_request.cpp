@@ -1,6 +1,9 @@
 #include "cli/trajectory_request.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
 
 #include "cli/cli_error.hpp"
 #include "cli/values.hpp"
