@@ -18,9 +18,11 @@
 #include "cli/checkpoint_schedule.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/progress_meter.hpp"
 #include "cli/propagate_request.hpp"
 #include "cli/read_input.hpp"
 #include "cli/snapshot_file.hpp"
+#include "cli/trajectory_run.hpp"
 #include "io/message_text.hpp"
 #include "swarmprop/force_model.hpp"
 #include "swarmprop/io.hpp"
@@ -59,6 +61,7 @@ struct run_progress {
     std::size_t lanes_failed = 0;  // lanes that left `ok`, since the first step of the run
     std::size_t checkpoints = 0;   // snapshots this process wrote
     double checkpoint_seconds = 0.0;
+    double trajectory_seconds = 0.0;  // --output-step: converting and writing the samples
 };
 
 void print_summary(const propagate_request& request, const object_table& table, const propagator& engine,
@@ -113,6 +116,16 @@ void print_summary(const propagate_request& request, const object_table& table, 
                                         request.checkpoint.string() + " (every " +
                                         format("%.17g", request.checkpoint_every) + " s simulated; " +
                                         format("%.3f", progress.checkpoint_seconds) + " s writing)");
+    if (request.trajectory.sampled) {
+        const double object_samples =
+            double(table.ids.size()) * double(sample_count(progress.steps_total, request.trajectory.steps_per_sample));
+        summary_line("trajectory", format("%.4g", object_samples) + " object-samples, " +
+                                       format("%.3f", progress.trajectory_seconds) + " s writing (" +
+                                       (progress.trajectory_seconds > 0.0
+                                            ? format("%.4g", object_samples / progress.trajectory_seconds)
+                                            : std::string("-")) +
+                                       " object-samples/s)");
+    }
     summary_line("wall time", format("%.3f", wall_seconds) + " s");
     summary_line("object-steps/s", wall_seconds > 0.0 ? format("%.4g", object_steps_here / wall_seconds) : "-");
 
@@ -143,7 +156,13 @@ void print_summary(const propagate_request& request, const object_table& table, 
                      "swarmprop propagate: note: the propagator reported %zu failed lanes, %zu have a non-ok status\n",
                      progress.lanes_failed, failed);
     }
-    summary_line("output", request.output.string());
+    const trajectory_request& tr = request.trajectory;
+    summary_line("output", request.output.string() +
+                               (tr.sampled ? std::string(" (trajectory, ") + trajectory_format_name(tr.format) + ", " +
+                                                 std::to_string(sample_count(progress.steps_total, tr.steps_per_sample)) +
+                                                 " samples every " + format("%.17g", tr.output_step) + " s, frame " +
+                                                 output_frame_name(tr.frame) + ")"
+                                           : std::string()));
 }
 
 }  // namespace
@@ -155,6 +174,7 @@ int run_propagate(arguments args) {
                                "--duration D\n       [--input-format FORMAT] [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
                                "       [--stabilise auto|off|always] [--stabilise-threshold X] [--gravity-gradient on|off]\n"
                                "       [--checkpoint FILE --checkpoint-every T]\n"
+                               "       [--output-step DT [--output-format csv|oem|h5] [--frame gcrs|teme|itrs]]\n"
                                "   or: swarmprop propagate --resume FILE --output OUT.csv [--threads N] [--checkpoint FILE]",
                                "Propagates every object of IN from the epoch over D seconds in steps of S\n"
                                "seconds and writes the final states to OUT.csv in input order. Objects with\n"
@@ -169,7 +189,9 @@ int run_propagate(arguments args) {
                                "never interrupted writes, byte for byte. Exit status: 0 on success (also with\n"
                                "failed objects), 2 for a bad command line, input file or snapshot, 1 when\n"
                                "writing fails; on any error OUT.csv is not created and an existing one is left\n"
-                               "as it was.",
+                               "as it was. With --output-step DT the output is a trajectory instead: every\n"
+                               "object at the start, every DT and at the end, as long CSV, CCSDS OEM or HDF5\n"
+                               "(by the extension or --output-format).",
                                propagate_option_specs())
                        .c_str(),
                    stdout);
@@ -222,6 +244,14 @@ int run_propagate(arguments args) {
     progress.first_step = snapshot.steps_done;
     progress.lanes_failed = snapshot.lanes_failed;
     const auto start = std::chrono::steady_clock::now();
+    progress_meter meter(snapshot.objects.ids.size(), snapshot.steps_total, snapshot.steps_done);
+    if (request.trajectory.sampled) {
+        // --output-step: its own loop, stopping at the sample times (no checkpoints).
+        const sampled_run sampled = run_sampled(engine, snapshot.objects, request, snapshot.steps_total, meter);
+        snapshot.lanes_failed += sampled.lanes_failed;
+        progress.trajectory_seconds = sampled.writing_seconds;
+        snapshot.steps_done = snapshot.steps_total;
+    }
     while (snapshot.steps_done < snapshot.steps_total) {
         const std::size_t done = snapshot.steps_done;
         const std::size_t until = request.checkpoint.empty()
@@ -229,7 +259,7 @@ int run_propagate(arguments args) {
                                       : next_checkpoint(done, snapshot.steps_total, request.step,
                                                         request.checkpoint_every);
         const propagation_summary part =
-            engine.propagate_steps(snapshot.objects.state, 0.0, request.duration, request.step, done, until);
+            propagate_with_progress(engine, snapshot.objects.state, request.duration, request.step, done, until, meter);
         snapshot.steps_done = until;
         snapshot.lanes_failed += part.lanes_failed;
         if (until == snapshot.steps_total) break;
@@ -240,9 +270,10 @@ int run_propagate(arguments args) {
     }
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
     progress.lanes_failed = snapshot.lanes_failed;
+    meter.finish();
 
     const object_table& table = snapshot.objects;
-    write_objects_csv(request.output, table.ids, table.state, {}, 0.0, table.names);
+    if (!request.trajectory.sampled) write_objects_csv(request.output, table.ids, table.state, {}, 0.0, table.names);
     print_summary(request, table, engine, progress, wall.count(), input);
     return exit_ok;
 }
