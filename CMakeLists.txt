@@ -40,7 +40,10 @@ add_library(swarmprop_objects OBJECT ${SWARMPROP_LIBRARY_SOURCES})
 foreach(target swarmprop_objects swarmprop_atomic_file)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  target_compile_definitions(${target} PRIVATE SWARMPROP_BUILDING ${SWARMPROP_BUILT_ISA_DEFINITIONS})
+  target_compile_definitions(${target} PRIVATE SWARMPROP_BUILDING ${SWARMPROP_BUILT_ISA_DEFINITIONS}
+    # Where default_gravity_model_path() looks (src/environment/gravity_model_path.cpp).
+    SWARMPROP_DATA_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/swarmprop"
+    SWARMPROP_DATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}/data")
   target_compile_options(${target} PRIVATE ${SWARMPROP_FP_FLAGS} -Wall -Wextra)
   target_include_directories(${target} PRIVATE
     ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/kernels)

@@ -8,6 +8,8 @@ install(TARGETS swarmprop EXPORT swarmpropTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS swarmprop_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/swarmprop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The shipped gravity field, where default_gravity_model_path() looks first.
+install(FILES ${PROJECT_SOURCE_DIR}/data/EGM2008_90.gfc DESTINATION ${CMAKE_INSTALL_DATADIR}/swarmprop)
 
 set(SWARMPROP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/swarmprop)
 install(EXPORT swarmpropTargets NAMESPACE swarmprop:: DESTINATION ${SWARMPROP_CMAKE_DIR})

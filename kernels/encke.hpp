@@ -281,10 +281,10 @@ struct encke_force {
     template <std::size_t J>
     vec3<V> scaled_at_rest(stage_index<J>, const V& h) noexcept {
         record(reference_position<J>());
-        if constexpr (NB == 0)
-            return h_a0;
-        else
-            return h * other_at<J>(last_position);
+        if constexpr (NB == 0) {
+            if (!stages[J].geopotential) return h_a0;
+        }
+        return h * other_at<J>(last_position);
     }
 
     // The acceleration itself at d = 0 (see composition_step's from_rest):
@@ -294,10 +294,10 @@ struct encke_force {
     template <std::size_t J>
     vec3<V> at_rest(stage_index<J>) noexcept {
         record(reference_position<J>());
-        if constexpr (NB == 0)
-            return a0;
-        else
-            return other_at<J>(last_position);
+        if constexpr (NB == 0) {
+            if (!stages[J].geopotential) return a0;
+        }
+        return other_at<J>(last_position);
     }
 
     template <std::size_t J>
@@ -344,10 +344,10 @@ struct encke_force {
             // central term is exactly zero (q = g = 0 below): only the others.
             const vec3<V> r = start + d;
             record(r);
-            if constexpr (NB == 0)
-                return h_a0_or_a0;
-            else
-                return h * other_at<J>(r);
+            if constexpr (NB == 0) {
+                if (!stages[J].geopotential) return h_a0_or_a0;
+            }
+            return h * other_at<J>(r);
         }
         const vec3<V>& rho = reference_position<J>();
         const vec3<V> r = rho + d;
@@ -359,7 +359,7 @@ struct encke_force {
         if (!L::all(small || !active)) g = L::select(small, g, battin_g_closed(q));
         const V cg = c * g;
         vec3<V> other;
-        if constexpr (NB == 0)
+        if (NB == 0 && !stages[J].geopotential)
             other = h_a0_or_a0;
         else
             other = h * perturbing_acceleration<NB>(r, a0, stages[J]);
@@ -380,7 +380,9 @@ inline constexpr double central_dominance = 0.1;
 
 // Lanes whose central body dominates by a bound on the other accelerations
 // that takes no root or division, for a decision whose caller has no use for
-// their exact value. By the mean-value theorem on x/|x|^3 (whose Jacobian has
+// their exact value. The bound covers a0 and the third bodies only: with the
+// geopotential on it clears no lane, and every lane takes the exact test
+// (whose `other` includes the geopotential). By the mean-value theorem on x/|x|^3 (whose Jacobian has
 // norm 2/|x|^3), body b's tidal term at r obeys
 //   |tidal_b| <= 2 mu_b |r| / (|r_b| - |r|)^3   for |r| < |r_b|.
 // A lane with |a0| and every body's bound within a share 1/(NB + 1) of half
@@ -393,6 +395,7 @@ inline typename lane_ops<V>::mask clearly_dominant(const kepler_start<V>& k, con
                                                    const stage_bodies& st, double mu) noexcept {
     const V share = V(0.5 * central_dominance * mu / double(NB + 1)) * (k.inv_r0 * k.inv_r0);
     auto m = norm2(a0) <= share * share;
+    if (st.geopotential) return m && (share != share);  // none
     static_for<NB>([&](auto b_index) {
         constexpr std::size_t b = decltype(b_index)::value;
         const V gap = V(st.distance[b]) - k.r0_norm;  // <= |r_b - r| (false below for gap <= 0)

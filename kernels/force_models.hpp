@@ -51,10 +51,10 @@ struct cowell_force {
         const V r3 = r2 * L::sqrt(r2);
         last_r5 = r2 * r3;
         const V k = minus_mu_h / r3;
-        if constexpr (NB == 0)
-            return fma3(k, r, h_a0);
-        else
-            return fma3(k, r, h * perturbing_acceleration<NB>(r, a0, stages[J]));
+        if constexpr (NB == 0) {
+            if (!stages[J].geopotential) return fma3(k, r, h_a0);
+        }
+        return fma3(k, r, h * perturbing_acceleration<NB>(r, a0, stages[J]));
     }
 };
 

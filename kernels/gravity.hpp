@@ -4,17 +4,22 @@
 // common to all lanes and comes precomputed in stage_bodies.
 #pragma once
 
+#include "geopotential_lanes.hpp"
 #include "lane_math.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
-// Everything but the central body's point mass: a0 plus each third body's
-// tidal term. NB = number of third bodies (0, 1 or 2), a compile-time constant
-// so that the two-body kernel carries no third-body code at all.
+// Everything but the central body's point mass: a0, the geopotential's
+// degrees 2..N when the run has one (a run-time branch, taken alike by every
+// stage of a run: one kernel serves both, and without it the sum is exactly
+// the point-mass one), plus each third body's tidal term. NB = number of third
+// bodies (0, 1 or 2), a compile-time constant so that the two-body kernel
+// carries no third-body code at all.
 template <int NB, class V>
 inline vec3<V> perturbing_acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st) noexcept {
     using L = lane_ops<V>;
     vec3<V> small = a0;
+    if (st.geopotential) small = small + geopotential_acceleration(r, st);
     static_for<NB>([&](auto b_index) {
         constexpr std::size_t b = decltype(b_index)::value;
         const vec3<V> d{V(st.position[b][0]) - r.x, V(st.position[b][1]) - r.y,

@@ -11,6 +11,30 @@ namespace swarmprop::kernels {
 
 inline constexpr int max_third_bodies = 2;
 
+// The highest geopotential degree the kernels evaluate: their per-lane V-W
+// columns live on the stack, (max + 2) entries each (geopotential_lanes.hpp).
+// The same as swarmprop::max_geopotential_degree (propagator.cpp checks).
+inline constexpr int max_geopotential_degree = 120;
+
+// The spherical-harmonic field of SPEC section 8 as the kernels read it: the
+// coefficients and the V-W recursion's factors, precomputed once per run by
+// detail::geopotential (src/environment/geopotential.*, whose formulas and
+// triangular layout, index(n, m) = n (n + 1)/2 + m, they are). Owned by the
+// driver; the arrays outlive every block that points at them.
+struct geopotential_field {
+    int degree;     // N >= 2 (a field of degree 0 or 1 is not passed at all)
+    double gm;      // the field's GM, m^3/s^2
+    double radius;  // its reference radius R, m
+    const double* c;  // Cbar_nm, n <= N
+    const double* s;  // Sbar_nm, n <= N
+    const double* a;  // recursion factors a_nm, b_nm, n <= N + 1
+    const double* b;
+    const double* d;  // sectoral factors d_m, m <= N + 1
+    const double* f_minus;  // acceleration factors, n <= N
+    const double* f_plus;
+    const double* f_z;
+};
+
 // Everything that is common to all lanes at one force-evaluation time, computed
 // once per stage by the driver: third-body positions and GM, and each body's
 // acceleration of the central body (the indirect term of SPEC section 1).
@@ -19,6 +43,12 @@ struct stage_bodies {
     double mu[max_third_bodies];           // m^3/s^2
     double indirect[max_third_bodies][3];  // mu_b r_b / |r_b|^3, m/s^2
     double distance[max_third_bodies];     // |r_b|, m
+    // The geopotential (SPEC section 8), null when off (N < 2): the run's
+    // field, the same pointer in every stage (here so that the force
+    // functors, which see only their stage, reach it), and the GCRS -> ITRS
+    // rotation at this stage's time, r_itrs = rotation r_gcrs (row-major).
+    const geopotential_field* geopotential;
+    double rotation[3][3];
 };
 
 // Views of swarm_state's attitude arrays (SPEC section 5).
@@ -88,6 +118,12 @@ struct kernel_table {
     // The same with the rotational state advanced too (SPEC section 5), for
     // states with attitude arrays; batches without an attitude lane skip it.
     block_kernel run_attitude[method_count][max_third_bodies + 1];
+    // The kernels' geopotential acceleration (GCRS, m/s^2) of positions
+    // x, y, z (GCRS, m), lanes [0, n), n a multiple of batch_lanes, arrays
+    // 64-byte aligned; st.geopotential non-null. The very code the force
+    // functors run, for the tests and benchmarks.
+    void (*geopotential_acceleration)(const stage_bodies& st, const double* x, const double* y, const double* z,
+                                      double* ax, double* ay, double* az, std::size_t n) noexcept;
 };
 
 // One per ISA whose kernels are built, defined in the TU generated from

@@ -200,7 +200,8 @@ public:
                 retire_unhealthy(b, lane_health<V>{finite, finite || !finite});
                 m_attitude[t].any = L::any(b.alive && m_attitude[t].a.has);
             }
-            m_pure_kepler[t] = NB == 0 && !with_attitude &&
+            // (The geopotential's pointer is the same in every stage of a run.)
+            m_pure_kepler[t] = NB == 0 && !with_attitude && !m_block.stages[0].geopotential &&
                                !L::any(b.a0.x != V(0.0) || b.a0.y != V(0.0) || b.a0.z != V(0.0));
             if constexpr (deferred_checks) m_closest_r2[t] = V(m_block.impact_radius_sq);
         }

@@ -20,6 +20,8 @@
 #include "attitude_checks.hpp"
 #include "body_ephemeris.hpp"
 #include "domain_checks.hpp"
+#include "environment/earth_orientation.hpp"
+#include "environment/geopotential.hpp"
 #include "evaluation_times.hpp"
 #include "kernel_dispatch.hpp"
 #include "swarmprop/constants.hpp"
@@ -98,6 +100,8 @@ kernels::attitude_arrays attitude_views(swarm_state& state) {
 
 }  // namespace
 
+static_assert(kernels::max_geopotential_degree == max_geopotential_degree);
+
 // The kernels read the mode as plain data: the two enums must agree.
 static_assert(int(stabilise_mode::off) == int(kernels::stabilise_mode_code::off) &&
               int(stabilise_mode::automatic) == int(kernels::stabilise_mode_code::automatic) &&
@@ -128,6 +132,11 @@ struct propagator::impl {
     std::size_t tile_lanes;
     std::unique_ptr<tbb::task_arena> arena;  // null for one thread: serial path
     std::unique_ptr<detail::body_ephemeris> ephemeris;
+    // The geopotential (null when off, degree < 2): the field the kernels
+    // read (pointing into `geopotential`) and the rotation's nodes.
+    std::unique_ptr<detail::geopotential> geopotential;
+    kernels::geopotential_field field{};
+    std::unique_ptr<detail::earth_orientation_nodes> orientation;
 
     // Runs steps k = 0 .. count-1 of a grid: step k starts at t_of(k) and lasts h_of(k).
     template <class TimeOf, class StepOf>
@@ -156,6 +165,25 @@ propagator::propagator(const propagator_options& options) : m_impl(std::make_uni
     p.tile_lanes = std::max<std::size_t>(w, (options.tile_lanes + w - 1) / w * w);
     if (p.threads > 1) p.arena = std::make_unique<tbb::task_arena>(int(p.threads));
     p.ephemeris = std::make_unique<detail::body_ephemeris>(options.forces);
+    const int degree = options.environment.geopotential_degree;
+    if (degree < 0)
+        throw input_error("propagator_options.environment.geopotential_degree = " + std::to_string(degree) +
+                          ": must be >= 0 (0: point-mass Earth)");
+    if (degree > kernels::max_geopotential_degree)
+        throw input_error("propagator_options.environment.geopotential_degree = " + std::to_string(degree) +
+                          ": above the kernels' " + std::to_string(kernels::max_geopotential_degree));
+    if (degree >= 2) {
+        const std::string path = options.environment.gravity_model_path.empty()
+                                     ? default_gravity_model_path()
+                                     : options.environment.gravity_model_path;
+        // Reads degrees <= N only (the reader checks the rest of the file's
+        // lines for their numbers); throws input_error "path:line: ...".
+        const detail::gravity_field field = detail::read_gravity_field(path, degree);
+        p.geopotential = std::make_unique<detail::geopotential>(field, degree);
+        p.field = p.geopotential->kernel_view();
+        p.orientation =
+            std::make_unique<detail::earth_orientation_nodes>(options.forces.epoch_jd_tt1, options.forces.epoch_jd_tt2);
+    }
 }
 
 void check_in_domain(const swarm_state& state, const std::string& origin) {
@@ -217,12 +245,14 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     const std::size_t padded = state.padded_size();
     const std::size_t tiles = (padded + tile_lanes - 1) / tile_lanes;
 
-    // Steps per chunk: whole blocks within the stage budget (two-body: one
-    // block of unused, zeroed stage data serves every block).
+    // Steps per chunk: whole blocks within the stage budget (two-body
+    // without geopotential: one block of unused stage data, whose
+    // geopotential pointer is null, serves every block).
+    const bool per_stage = nb > 0 || geopotential;
     const std::size_t step_bytes = evals * sizeof(kernels::stage_bodies);
     const std::size_t chunk_steps =
-        nb == 0 ? max_chunk_steps
-                : std::max<std::size_t>(1, chunk_stage_bytes / step_bytes / steps_per_block) * steps_per_block;
+        !per_stage ? max_chunk_steps
+                   : std::max<std::size_t>(1, chunk_stage_bytes / step_bytes / steps_per_block) * steps_per_block;
     const std::size_t chunk = std::min(count, chunk_steps);
     const std::size_t chunk_blocks = (chunk + steps_per_block - 1) / steps_per_block;
 
@@ -232,7 +262,10 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     thread_local std::vector<double> h;
     thread_local std::vector<double> t_start;
     thread_local std::vector<kernels::step_block> blocks;
-    stages.resize((nb == 0 ? steps_per_block : chunk_blocks * steps_per_block) * evals);
+    stages.resize((!per_stage ? steps_per_block : chunk_blocks * steps_per_block) * evals);
+    // (The vector is the thread's: a previous call may have left a field there.)
+    if (!per_stage)
+        for (kernels::stage_bodies& st : stages) st.geopotential = nullptr;
     h.resize(chunk);
     t_start.resize(chunk);
     blocks.resize(chunk_blocks);
@@ -244,14 +277,23 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
             h[k] = h_of(first + k);
             const double t = t_of(first + k);
             t_start[k] = t;
-            if (nb == 0) continue;
-            for (std::size_t e = 0; e < evals; ++e)
-                stages[k * evals + e] = detail::stage_bodies_at(options.forces, *ephemeris, t + fractions[e] * h[k]);
+            if (!per_stage) continue;
+            for (std::size_t e = 0; e < evals; ++e) {
+                const double te = t + fractions[e] * h[k];
+                kernels::stage_bodies& st = stages[k * evals + e];
+                st = detail::stage_bodies_at(options.forces, *ephemeris, te);
+                if (!geopotential) continue;
+                // Once per stage time for all lanes (SPEC section 8).
+                st.geopotential = &field;
+                const Eigen::Matrix3d m = orientation->at(te).gcrs_to_itrs;
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j) st.rotation[i][j] = m(i, j);
+            }
         }
         const std::size_t n_blocks = (n + steps_per_block - 1) / steps_per_block;
         for (std::size_t b = 0; b < n_blocks; ++b) {
             const std::size_t k0 = b * steps_per_block;
-            blocks[b] = kernels::step_block{stages.data() + (nb == 0 ? 0 : k0 * evals), h.data() + k0,
+            blocks[b] = kernels::step_block{stages.data() + (!per_stage ? 0 : k0 * evals), h.data() + k0,
                                             std::min(steps_per_block, n - k0), constants::mu_earth,
                                             constants::earth_mean_radius * constants::earth_mean_radius,
                                             static_cast<kernels::stabilise_mode_code>(options.stabilise),

@@ -1,7 +1,8 @@
 // The near-Earth environment of issue 20 (SPEC section 8): which forces beyond
-// the technote's point masses act, and their models. A proposal of the public
-// contract, not yet consumed by `propagator` (the kernels do not evaluate
-// these forces yet): nothing here changes a propagation today.
+// the technote's point masses act, and their models (propagator_options::
+// environment). The kernels evaluate the geopotential (phase 1); the
+// atmosphere and decay fields below are the proposed contract of phase 2, not
+// yet consumed: setting them changes no propagation today.
 //
 // Per-object quantities are not options but lane data (columns of the object
 // CSV, arrays of swarm_state): cd_area_mass = C_D A / m and cr_area_mass =
@@ -9,6 +10,8 @@
 #pragma once
 
 #include <string>
+
+#include "swarmprop/export.hpp"
 
 namespace swarmprop {
 
@@ -19,12 +22,16 @@ enum class atmosphere_model {
     table,            // a user's h0_km,rho0_kg_m3,H_km file: atmosphere_table_path
 };
 
+// The highest geopotential degree the propagator evaluates (the kernels keep
+// per-lane columns of V, W of this size on the stack).
+inline constexpr int max_geopotential_degree = 120;
+
 struct environment_options {
     // Degree and order N of the geopotential (`--geopotential N`); 0 = the
     // point-mass Earth of today; 1 is the same as 0 (no degree-1 term).
     int geopotential_degree = 0;
     // ICGEM .gfc file of the coefficients (`--gravity-model FILE`); empty =
-    // the shipped EGM2008 to degree 90 (data/EGM2008_90.gfc).
+    // default_gravity_model_path(), the shipped EGM2008 to degree 90.
     std::string gravity_model_path;
 
     // `--atmosphere off|exponential|harris-priester|FILE`.
@@ -37,5 +44,27 @@ struct environment_options {
     // (metres) stops with status `decayed`.
     double decay_altitude = 100000.0;
 };
+
+// The shipped EGM2008 (degree 90) file: share/swarmprop/EGM2008_90.gfc
+// beside the library's lib/ directory (wherever the installation was put),
+// else under the configured install prefix, else data/EGM2008_90.gfc of the
+// source tree the library was built from (a build tree), else the installed
+// path (which the reader's error then names). The last two are compiled in
+// (SWARMPROP_DATA_INSTALL_DIR, SWARMPROP_DATA_SOURCE_DIR).
+SWARMPROP_API std::string default_gravity_model_path();
+
+// What a gravity-model file holds (its header, checked as the propagator
+// checks it: every coefficient line is read for its numbers). Throws
+// input_error "path:line: ..." for an unreadable or malformed file.
+struct gravity_model_info {
+    std::string path;
+    double gm = 0.0;      // m^3/s^2
+    double radius = 0.0;  // m
+    int max_degree = 0;
+};
+SWARMPROP_API gravity_model_info read_gravity_model_info(const std::string& path);
+
+// "point mass" or "geopotential NxN (FILE)".
+SWARMPROP_API std::string gravity_model_name(const environment_options& environment);
 
 }  // namespace swarmprop

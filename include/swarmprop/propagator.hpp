@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "swarmprop/environment.hpp"
 #include "swarmprop/export.hpp"
 #include "swarmprop/force_model.hpp"
 #include "swarmprop/isa.hpp"
@@ -73,6 +74,12 @@ struct propagator_options {
     // Lanes with attitude (SPEC section 5) feel the central body's
     // gravity-gradient torque and its damping; off: only their constant tau0.
     bool gravity_gradient = true;
+    // Forces beyond the point masses (SPEC section 8): the geopotential of
+    // degree and order environment.geopotential_degree (0, the default: the
+    // point-mass Earth, bit for bit). The propagator reads the coefficients
+    // once, at construction (input_error naming the file and line, or the
+    // degree beyond the file's or above 120).
+    environment_options environment{};
 };
 
 // Steps of the grid propagate(state, t0, duration, step) takes: the whole

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "environment/gravity_field.hpp"
+#include "kernel_api.hpp"
 
 namespace swarmprop::detail {
 
@@ -32,6 +33,14 @@ public:
 
     // U itself (m^2/s^2), the sum of SPEC section 8 over n = 2..degree.
     double potential(const Eigen::Vector3d& r_itrs) const;
+
+    // The field and the precomputed factors as the kernels read them
+    // (kernels::geopotential_field; degree() >= 2): pointers into this
+    // object, valid while it lives.
+    kernels::geopotential_field kernel_view() const noexcept {
+        return {m_degree,      m_gm,           m_radius,         m_c.data(),      m_s.data(), m_a.data(),
+                m_b.data(),    m_d.data(),     m_f_minus.data(), m_f_plus.data(), m_f_z.data()};
+    }
 
 private:
     // V_nm, W_nm (normalised) for n <= top, every m <= n, into the
