@@ -81,6 +81,7 @@ void print_summary(const propagate_request& request, const object_table& table, 
                                std::to_string(m.order) + ", " + std::to_string(m.evaluations_per_step) +
                                " force evaluations per step)");
     summary_line("bodies", bodies_name(request.options.forces));
+    summary_line("earth gravity", gravity_model_name(request.options.environment));
     std::size_t rotating = 0;
     for (std::size_t i = 0; i < table.ids.size(); ++i) rotating += table.state.has_attitude(i) ? 1 : 0;
     if (table.state.has_attitude_arrays()) {
@@ -141,6 +142,19 @@ void print_summary(const propagate_request& request, const object_table& table, 
     summary_line("output", request.output.string());
 }
 
+// The propagator; a gravity model it cannot use is reported as the option's.
+propagator make_engine(const propagate_request& request) {
+    const environment_options& env = request.options.environment;
+    if (env.geopotential_degree < 2) return propagator(request.options);
+    try {
+        return propagator(request.options);
+    } catch (const input_error& e) {
+        throw input_error("--geopotential " + std::to_string(env.geopotential_degree) + " --gravity-model '" +
+                          (env.gravity_model_path.empty() ? default_gravity_model_path() : env.gravity_model_path) +
+                          "': " + e.what());
+    }
+}
+
 }  // namespace
 
 int run_propagate(arguments args) {
@@ -149,6 +163,7 @@ int run_propagate(arguments args) {
         std::fputs(format_help("swarmprop propagate --input IN.csv --output OUT.csv --method NAME --step S "
                                "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
                                "       [--stabilise auto|off|always] [--stabilise-threshold X] [--gravity-gradient on|off]\n"
+                               "       [--geopotential N [--gravity-model FILE]]\n"
                                "       [--checkpoint FILE --checkpoint-every T]\n"
                                "   or: swarmprop propagate --resume FILE --output OUT.csv [--threads N] [--checkpoint FILE]",
                                "Propagates every object of IN.csv from the epoch over D seconds in steps of S\n"
@@ -188,7 +203,7 @@ int run_propagate(arguments args) {
     }
     // Before reading: a bad SWARMPROP_FORCE_ISA is reported without parsing a
     // large file first.
-    const propagator engine(request.options);
+    const propagator engine = make_engine(request);
     if (request.resume.empty()) {
         snapshot.objects = read_objects_csv(request.input);
         // 1e200 m would propagate to `ok`: nonsense, refused before any step.

@@ -13,6 +13,7 @@ using arguments = std::span<const std::string_view>;
 int run_propagate(arguments args);
 int run_methods(arguments args);
 int run_isas(arguments args);
+int run_models(arguments args);
 int run_scenario(arguments args);
 int run_study(arguments args);
 

@@ -26,6 +26,7 @@ constexpr command commands[] = {
     {"propagate", "propagate the objects of a CSV file and write their final states", run_propagate},
     {"methods", "list the integration methods", run_methods},
     {"isas", "list the SIMD instruction sets and which this CPU supports", run_isas},
+    {"models", "list the gravity model(s) for propagate --geopotential", run_models},
     {"scenario", "write the default scenario (constellation + debris cloud) as CSV", run_scenario},
     {"study", "reproduce the technote's accuracy study (study technote --output DIR)", run_study},
 };

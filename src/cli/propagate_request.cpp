@@ -37,6 +37,11 @@ constexpr option_spec specs[] = {
     {"stabilise-threshold", "X", "auto: stabilise when a step covers more than X of an orbit (default 1e-3)"},
     {"gravity-gradient", "on|off",
      "gravity-gradient torque (with its damping) on objects with attitude (default on)"},
+    {"geopotential", "N",
+     "Earth's gravity to degree and order N, 0 .. the model's degree (at most 120); 0 = point mass (default 0)"},
+    {"gravity-model", "FILE",
+     "ICGEM .gfc coefficients for --geopotential (default: the shipped EGM2008 to degree 90, "
+     "`swarmprop models`)"},
     {"checkpoint", "FILE",
      "write a restartable snapshot to FILE (atomically) after the first step ending at or after each "
      "multiple of --checkpoint-every"},
@@ -129,6 +134,25 @@ void parse_run_settings(const parsed_options& options, propagate_request& reques
     }
 }
 
+// --geopotential N, --gravity-model FILE. Whether N fits the file is the
+// propagator's to say when it reads the file (cmd_propagate names the option).
+void parse_environment(const parsed_options& options, propagate_request& request) {
+    if (const auto text = options.value("geopotential")) {
+        const std::uint64_t n = unsigned_integer(*text, "geopotential");
+        if (n > std::uint64_t(max_geopotential_degree))
+            throw usage_error("--geopotential \"" + *text + "\": at most " + std::to_string(max_geopotential_degree));
+        request.options.environment.geopotential_degree = int(n);
+    }
+    if (const auto file = options.value("gravity-model")) {
+        if (file->empty()) throw usage_error("--gravity-model '': the path is empty");
+        request.options.environment.gravity_model_path = *file;
+    }
+    // Snapshots do not record the gravity model yet (issue 20, phase 1).
+    if (request.options.environment.geopotential_degree >= 2 && (options.has("checkpoint") || options.has("resume")))
+        throw usage_error("--geopotential " + *options.value("geopotential") +
+                          ": not yet with --checkpoint or --resume (snapshots do not record the gravity model)");
+}
+
 void parse_threads(const parsed_options& options, propagate_request& request) {
     const auto threads = options.value("threads");
     if (!threads) return;
@@ -183,6 +207,7 @@ propagate_request parse_request(const parsed_options& options) {
     }
     if (const auto input = options.value("input")) request.input = *input;
     parse_run_settings(options, request);
+    parse_environment(options, request);
     parse_threads(options, request);
     if (request.resume.empty()) {
         check_ephemeris_span(request.options.forces, request.duration, options.value("epoch"),
