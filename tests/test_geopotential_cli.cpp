@@ -71,7 +71,7 @@ TEST_CASE("cli: bad --geopotential and --gravity-model are refused", "[cli][geop
     }
 }
 
-TEST_CASE("cli: a geopotential run names its force model, models lists the shipped one", "[cli][geopotential]") {
+TEST_CASE("cli: a geopotential run names its force model and models lists the shipped one", "[cli][geopotential]") {
     const fs::path dir = fresh_scratch_dir("geopotential_cli", "good");
     write_file_bytes(dir / "in.csv", objects);
     const run_result point = run_cli(dir, args_with({}));
