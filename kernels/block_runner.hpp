@@ -73,8 +73,9 @@ std::size_t run_block(const lane_arrays& lanes, std::size_t begin, std::size_t e
                                                                                       block);
 }
 
-// Method M's entries of one ISA's table: every third-body count, without and
-// with attitude (one generated TU per method and ISA calls this, see
+// Method M's entries of one ISA's table: every third-body count, the
+// point-mass kernels and the general ones (attitude and the environment's
+// forces; one generated TU per method and ISA calls this, see
 // cmake/swarmprop_kernels.cmake).
 template <method_id M, class V>
 void fill_method_kernels(kernel_table& table) noexcept {
@@ -85,9 +86,9 @@ void fill_method_kernels(kernel_table& table) noexcept {
     table.run[int(M)][0] = &run_block<M, 0, V>;
     table.run[int(M)][1] = &run_block<M, 1, V>;
     table.run[int(M)][2] = &run_block<M, 2, V>;
-    table.run_attitude[int(M)][0] = &run_block<M, 0, V, AttStep>;
-    table.run_attitude[int(M)][1] = &run_block<M, 1, V, AttStep>;
-    table.run_attitude[int(M)][2] = &run_block<M, 2, V, AttStep>;
+    table.run_general[int(M)][0] = &run_block<M, 0, V, AttStep>;
+    table.run_general[int(M)][1] = &run_block<M, 1, V, AttStep>;
+    table.run_general[int(M)][2] = &run_block<M, 2, V, AttStep>;
 }
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

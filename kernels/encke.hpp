@@ -256,7 +256,7 @@ inline V battin_g_closed(const V& q) noexcept {
 // h times it (scaled, the Runge-Kutta increments) or for it alone; both are
 //   c (g rho + (g - 1) d) + h (a0 + tidal terms at r),  c = h mu / rho^3,
 // i.e. h [-(mu/rho^3)(d - g r) + ...], with h folded into c and into h a0.
-template <int NB, class V, std::size_t E, const std::array<double, E>& C>
+template <int NB, class V, std::size_t E, const std::array<double, E>& C, bool Env = false>
 struct encke_force {
     const vec3<V>& start;  // the lanes' position at the step start, rho(0)
     const vec3<V>& a0;
@@ -282,7 +282,7 @@ struct encke_force {
     vec3<V> scaled_at_rest(stage_index<J>, const V& h) noexcept {
         record(reference_position<J>());
         if constexpr (NB == 0) {
-            if (!stages[J].geopotential) return h_a0;
+            if (!Env || !stages[J].geopotential) return h_a0;
         }
         return h * other_at<J>(last_position);
     }
@@ -295,7 +295,7 @@ struct encke_force {
     vec3<V> at_rest(stage_index<J>) noexcept {
         record(reference_position<J>());
         if constexpr (NB == 0) {
-            if (!stages[J].geopotential) return a0;
+            if (!Env || !stages[J].geopotential) return a0;
         }
         return other_at<J>(last_position);
     }
@@ -322,7 +322,7 @@ struct encke_force {
         if constexpr (J == 0 && C[0] == 0.0) {
             if (start_other) return *start_other;
         }
-        return perturbing_acceleration<NB>(r, a0, stages[J]);
+        return perturbing_acceleration<NB, Env>(r, a0, stages[J]);
     }
 
     template <std::size_t J>
@@ -359,10 +359,10 @@ struct encke_force {
         if (!L::all(small || !active)) g = L::select(small, g, battin_g_closed(q));
         const V cg = c * g;
         vec3<V> other;
-        if (NB == 0 && !stages[J].geopotential)
+        if (NB == 0 && (!Env || !stages[J].geopotential))
             other = h_a0_or_a0;
         else
-            other = h * perturbing_acceleration<NB>(r, a0, stages[J]);
+            other = h * perturbing_acceleration<NB, Env>(r, a0, stages[J]);
         return fma3(cg, rho, fma3(cg - c, d, other));
     }
 };
@@ -390,12 +390,14 @@ inline constexpr double central_dominance = 0.1;
 // rounding of either), so a lane this clears is decided as the exact test
 // decides it. LEO to GEO lanes with Moon and Sun are cleared by 2-3 orders of
 // magnitude; lanes near the Moon are not, and take the exact test.
-template <int NB, class V>
+template <int NB, bool Env, class V>
 inline typename lane_ops<V>::mask clearly_dominant(const kepler_start<V>& k, const vec3<V>& a0,
                                                    const stage_bodies& st, double mu) noexcept {
     const V share = V(0.5 * central_dominance * mu / double(NB + 1)) * (k.inv_r0 * k.inv_r0);
     auto m = norm2(a0) <= share * share;
-    if (st.geopotential) return m && (share != share);  // none
+    if constexpr (Env) {
+        if (st.geopotential) return m && (share != share);  // none
+    }
     static_for<NB>([&](auto b_index) {
         constexpr std::size_t b = decltype(b_index)::value;
         const V gap = V(st.distance[b]) - k.r0_norm;  // <= |r_b - r| (false below for gap <= 0)
@@ -419,7 +421,7 @@ struct mode_decision_options {
 // step start (not needed, so not formed, when no lane passes the threshold or
 // the mode is not automatic, or - exact_wanted false - when the bound of
 // clearly_dominant clears every lane that passes it).
-template <int NB, class V>
+template <int NB, bool Env, class V>
 inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, const vec3<V>& a0,
                                                    const typename lane_ops<V>::mask& alive, const V& h,
                                                    const stage_bodies& first_stage, const step_block& block,
@@ -439,8 +441,8 @@ inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, con
     const double limit = block.stabilise_threshold * 2.0 * 3.14159265358979323846;
     auto m = alive && ((h * h) * n_sq > V(limit * limit));
     if (!options.central_only && L::any(m)) {
-        if (!options.exact_wanted && L::all(clearly_dominant<NB>(k, a0, first_stage, mu) || !m)) return m;
-        other = perturbing_acceleration<NB>(k.r0(), a0, first_stage);
+        if (!options.exact_wanted && L::all(clearly_dominant<NB, Env>(k, a0, first_stage, mu) || !m)) return m;
+        other = perturbing_acceleration<NB, Env>(k.r0(), a0, first_stage);
         other_known = true;
         // |other| <= 0.1 mu / r^2, squared: |other|^2 <= 0.01 mu^2 / r^4.
         const V inv_r2 = inv_r * inv_r;

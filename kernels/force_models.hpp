@@ -12,7 +12,7 @@
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
-template <int NB, class V>
+template <int NB, class V, bool Env = false>
 struct cowell_force {
     const vec3<V>& a0;            // constant extra acceleration of the lanes
     const stage_bodies* stages;   // the step's stage data, one per evaluation
@@ -35,7 +35,7 @@ struct cowell_force {
         const V r2 = norm2(r);
         last_r2 = r2;
         last_r5 = r2 * (r2 * L::sqrt(r2));
-        return acceleration<NB>(r, a0, stages[J], mu);
+        return acceleration<NB, Env>(r, a0, stages[J], mu);
     }
 
     // h A(r), the stage increment of the Runge-Kutta steps: h is folded into
@@ -52,9 +52,9 @@ struct cowell_force {
         last_r5 = r2 * r3;
         const V k = minus_mu_h / r3;
         if constexpr (NB == 0) {
-            if (!stages[J].geopotential) return fma3(k, r, h_a0);
+            if (!Env || !stages[J].geopotential) return fma3(k, r, h_a0);
         }
-        return fma3(k, r, h * perturbing_acceleration<NB>(r, a0, stages[J]));
+        return fma3(k, r, h * perturbing_acceleration<NB, Env>(r, a0, stages[J]));
     }
 };
 

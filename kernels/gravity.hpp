@@ -10,16 +10,20 @@
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
 // Everything but the central body's point mass: a0, the geopotential's
-// degrees 2..N when the run has one (a run-time branch, taken alike by every
-// stage of a run: one kernel serves both, and without it the sum is exactly
-// the point-mass one), plus each third body's tidal term. NB = number of third
-// bodies (0, 1 or 2), a compile-time constant so that the two-body kernel
-// carries no third-body code at all.
-template <int NB, class V>
+// degrees 2..N when the run has one, plus each third body's tidal term.
+// NB = number of third bodies (0, 1 or 2), a compile-time constant so that the
+// two-body kernel carries no third-body code at all. Env: whether the kernel
+// can meet the environment's forces at all (the general kernels, see
+// block_runner.hpp); only those carry the run-time test of st.geopotential,
+// whose out-of-line call would otherwise cost the point-mass kernels their
+// registers (RK4 two-body ~25% slower with the test in every stage).
+template <int NB, bool Env, class V>
 inline vec3<V> perturbing_acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st) noexcept {
     using L = lane_ops<V>;
     vec3<V> small = a0;
-    if (st.geopotential) small = small + geopotential_acceleration(r, st);
+    if constexpr (Env) {
+        if (st.geopotential) small = small + geopotential_acceleration(r, st);
+    }
     static_for<NB>([&](auto b_index) {
         constexpr std::size_t b = decltype(b_index)::value;
         const vec3<V> d{V(st.position[b][0]) - r.x, V(st.position[b][1]) - r.y,
@@ -38,11 +42,11 @@ inline vec3<V> perturbing_acceleration(const vec3<V>& r, const vec3<V>& a0, cons
 // The small terms are summed first (a0 plus each body's tidal difference),
 // then added to the dominant central term, so they are not rounded away one by
 // one against ~9 m/s^2.
-template <int NB, class V>
+template <int NB, bool Env, class V>
 inline vec3<V> acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st,
                             double mu_central) noexcept {
     using L = lane_ops<V>;
-    const vec3<V> small = perturbing_acceleration<NB>(r, a0, st);
+    const vec3<V> small = perturbing_acceleration<NB, Env>(r, a0, st);
     const V r2 = norm2(r);
     const V k = V(-mu_central) / (r2 * L::sqrt(r2));
     return fma3(k, r, small);

@@ -115,9 +115,11 @@ using block_kernel = std::size_t (*)(const lane_arrays& lanes, std::size_t begin
 struct kernel_table {
     std::size_t batch_lanes;                               // SIMD width in doubles
     block_kernel run[method_count][max_third_bodies + 1];  // [method][third-body count]
-    // The same with the rotational state advanced too (SPEC section 5), for
-    // states with attitude arrays; batches without an attitude lane skip it.
-    block_kernel run_attitude[method_count][max_third_bodies + 1];
+    // The general kernels: the rotational state advanced too (SPEC section 5)
+    // for states with attitude arrays (batches without an attitude lane skip
+    // it), and the environment's forces (SPEC section 8) when the stage data
+    // carry them. `run` has neither, not even their run-time tests.
+    block_kernel run_general[method_count][max_third_bodies + 1];
     // The kernels' geopotential acceleration (GCRS, m/s^2) of positions
     // x, y, z (GCRS, m), lanes [0, n), n a multiple of batch_lanes, arrays
     // 64-byte aligned; st.geopotential non-null. The very code the force

@@ -34,7 +34,7 @@ constexpr std::size_t tile_batches() {
 // Which slot a lane gets changes none of its arithmetic. The decision is made
 // W lanes at a time, by the same function as the steps' (a scalar decision
 // per lane would cost a square root and a division per lane and block).
-template <int NB, class V, std::size_t N>
+template <int NB, bool Env, class V, std::size_t N>
 inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size_t count,
                              const step_block& block, const kepler_mu& mu_constants,
                              std::size_t (&lane)[N]) noexcept {
@@ -59,7 +59,7 @@ inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size
         vec3<V> other;
         bool other_known;
         const auto m =
-            stabilised_lanes<NB>(k, a0, L::load(ok) != V(0.0), V(block.h[0]), block.stages[0], block,
+            stabilised_lanes<NB, Env>(k, a0, L::load(ok) != V(0.0), V(block.h[0]), block.stages[0], block,
                                  {.central_only = false, .exact_wanted = false}, other, other_known);
         alignas(64) double e[W];
         L::store(e, L::select(m, V(1.0), V(0.0)));
@@ -149,6 +149,9 @@ class tile_runner {
     using Step = step_for<M>;
     using scratch = typename Step::template scratch<V>;
     static constexpr bool with_attitude = !std::is_same_v<AttStep, no_attitude>;
+    // The general kernels (those with AttStep) also evaluate the environment's
+    // forces when the run has them (gravity.hpp, block_runner.hpp).
+    static constexpr bool with_environment = with_attitude;
     static constexpr bool stabilising = Modes == lane_modes::per_lane;
     static constexpr bool deferred_checks = Checks == lane_checks::end_of_block;
     // Cowell-only, deferred checks, no attitude: the pass that finishes step n
@@ -187,7 +190,7 @@ public:
     bool load(std::size_t first, std::size_t end) noexcept {
         // (A ternary, not std::min: no inline function shared with baseline code.)
         m_batches = (end - first) / W < T ? (end - first) / W : T;
-        order_tile_lanes<NB, V>(m_lanes, first, m_batches * W, m_block, m_mu, m_lane);
+        order_tile_lanes<NB, with_environment, V>(m_lanes, first, m_batches * W, m_block, m_mu, m_lane);
         bool any_alive = false;
         for (std::size_t t = 0; t < m_batches; ++t) {
             batch_state<V>& b = m_batch[t];
@@ -196,12 +199,18 @@ public:
             if (L::any(b.code == V(double(lane_status::impact))))
                 record_event_times(t, b.code == V(double(lane_status::impact)), m_block.t[0], 0.0);
             if constexpr (with_attitude) {
-                const auto finite = load_attitude(m_lanes.attitude, lanes_of(t), m_attitude[t].a);
-                retire_unhealthy(b, lane_health<V>{finite, finite || !finite});
-                m_attitude[t].any = L::any(b.alive && m_attitude[t].a.has);
+                // (A general kernel runs states without attitude arrays too,
+                // for the environment's forces: no lane of theirs rotates.)
+                if (m_lanes.attitude.inertia[0] != nullptr) {
+                    const auto finite = load_attitude(m_lanes.attitude, lanes_of(t), m_attitude[t].a);
+                    retire_unhealthy(b, lane_health<V>{finite, finite || !finite});
+                    m_attitude[t].any = L::any(b.alive && m_attitude[t].a.has);
+                } else {
+                    m_attitude[t].a.has = b.alive && !b.alive;
+                    m_attitude[t].any = false;
+                }
             }
-            // (The geopotential's pointer is the same in every stage of a run.)
-            m_pure_kepler[t] = NB == 0 && !with_attitude && !m_block.stages[0].geopotential &&
+            m_pure_kepler[t] = NB == 0 && !with_attitude &&
                                !L::any(b.a0.x != V(0.0) || b.a0.y != V(0.0) || b.a0.z != V(0.0));
             if constexpr (deferred_checks) m_closest_r2[t] = V(m_block.impact_radius_sq);
         }
@@ -331,7 +340,7 @@ private:
         m_stage_work = with_attitude;
         for (std::size_t t = 0; t < m_batches; ++t) {
             const batch_state<V>& b = m_batch[t];
-            m_stabilised[t] = stabilised_lanes<NB>(
+            m_stabilised[t] = stabilised_lanes<NB, with_environment>(
                 m_start[t], b.a0, b.alive, in.h, in.bodies[0], m_block,
                 {.central_only = m_pure_kepler[t], .exact_wanted = stage_fractions<M>[0] == 0.0},
                 m_start_other[t], m_start_other_known[t]);
@@ -366,7 +375,7 @@ private:
         vec3<V> position = b.r;  // the stage's absolute position, for the torque (set below)
         V position_r5 = V(1.0);  // |position|^5
         if (!stabilising || m_any_cowell[t]) {
-            cowell_force<NB, V> force{b.a0, in.bodies, m_block.mu_central, b.h_a0, in.minus_mu_h};
+            cowell_force<NB, V, with_environment> force{b.a0, in.bodies, m_block.mu_central, b.h_a0, in.minus_mu_h};
             Step::template stage<J>(b.r, b.v, in.h, force, m_cowell[t]);
             position = force.last_position;
             position_r5 = force.last_r5;
@@ -374,7 +383,7 @@ private:
         }
         if constexpr (stabilising) {
             if (m_any_stabilised[t] && !m_pure_kepler[t]) {
-                encke_force<NB, V, E, stage_fractions<M>> force{
+                encke_force<NB, V, E, stage_fractions<M>, with_environment> force{
                     b.r,
                     b.a0,
                     in.bodies,
@@ -440,7 +449,7 @@ private:
                 if constexpr (fused) {
                     if (next_step) {
                         if (h_changes) b.h_a0 = h_next * b.a0;
-                        cowell_force<NB, V> force{b.a0, bodies_next, m_block.mu_central, b.h_a0,
+                        cowell_force<NB, V, with_environment> force{b.a0, bodies_next, m_block.mu_central, b.h_a0,
                                                   minus_mu_h_next};
                         Step::template stage<0>(b.r, b.v, h_next, force, m_cowell[t]);
                         // With start_r2_reused, stage 0 is at r1: its |r|^2

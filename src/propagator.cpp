@@ -232,8 +232,9 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     propagation_summary summary;
     const int nb = options.forces.third_body_count();
     const bool attitude = state.has_attitude_arrays();
-    const kernels::block_kernel kernel = attitude ? table->run_attitude[static_cast<int>(options.method)][nb]
-                                                  : table->run[static_cast<int>(options.method)][nb];
+    const kernels::block_kernel kernel = attitude || geopotential
+                                             ? table->run_general[static_cast<int>(options.method)][nb]
+                                             : table->run[static_cast<int>(options.method)][nb];
     const std::size_t evals = fractions.size();
 
     kernels::lane_arrays lanes{state.data(component::x),   state.data(component::y),
