@@ -117,12 +117,25 @@ inline std::size_t store_batch(const lane_arrays& la, const std::size_t* lane,
 // After a step: a lane whose new state (r1, v1) is not finite or lies inside
 // the central body, or that met it inside the step (`crossed`,
 // impact_events.hpp), keeps its old state, gets a status code and stops.
+// `decayed`: lanes whose new state lies below the decay altitude (general
+// kernels with an atmosphere); those still healthy otherwise stop with status
+// decayed, their old state kept.
+template <class V>
+inline void retire_decayed(batch_state<V>& b, const typename lane_ops<V>::mask& decayed) noexcept {
+    using L = lane_ops<V>;
+    const auto d = b.alive && decayed;
+    b.code = L::select(d, V(double(lane_status::decayed)), b.code);
+    b.alive = b.alive && !d;
+}
+
 template <class V>
 inline void accept_step(batch_state<V>& b, const vec3<V>& r1, const vec3<V>& v1,
-                        const typename lane_ops<V>::mask& crossed, const step_block& block) noexcept {
+                        const typename lane_ops<V>::mask& crossed, const step_block& block,
+                        const typename lane_ops<V>::mask& decayed) noexcept {
     lane_health<V> health = check_state(r1, v1, block);
     health.outside = health.outside && !crossed;
     retire_unhealthy(b, health);
+    retire_decayed(b, decayed);
     b.r = select3(b.alive, r1, b.r);
     b.v = select3(b.alive, v1, b.v);
 }
@@ -132,11 +145,13 @@ inline void accept_step(batch_state<V>& b, const vec3<V>& r1, const vec3<V>& v1,
 template <class V, class AttStep>
 inline void accept_coupled_step(batch_state<V>& b, attitude_tile<AttStep, V>& at, const vec3<V>& r1,
                                 const vec3<V>& v1, const quat<V>& q1, const vec3<V>& w1,
-                                const typename lane_ops<V>::mask& crossed, const step_block& block) noexcept {
+                                const typename lane_ops<V>::mask& crossed, const step_block& block,
+                                const typename lane_ops<V>::mask& decayed) noexcept {
     lane_health<V> health = check_state(r1, v1, block);
     health.outside = health.outside && !crossed;
     health.finite = health.finite && (attitude_finite(q1, w1) || !at.a.has);
     retire_unhealthy(b, health);
+    retire_decayed(b, decayed);
     b.r = select3(b.alive, r1, b.r);
     b.v = select3(b.alive, v1, b.v);
     accept_attitude(at.a, b.alive && at.a.has, q1, w1);

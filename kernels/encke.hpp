@@ -252,6 +252,12 @@ inline V battin_g_closed(const V& q) noexcept {
     return q_poly / (p * (V(1.0) + p));
 }
 
+// Whether a stage has any of the environment's position-dependent forces
+// (the general kernels; drag is not among them for stabilised lanes).
+inline bool has_environment(const stage_bodies& st) noexcept {
+    return st.geopotential != nullptr || st.radiation_pressure || st.atmosphere != nullptr;
+}
+
 // The deviation's acceleration (see the top of this file). The steps ask for
 // h times it (scaled, the Runge-Kutta increments) or for it alone; both are
 //   c (g rho + (g - 1) d) + h (a0 + tidal terms at r),  c = h mu / rho^3,
@@ -268,6 +274,9 @@ struct encke_force {
     // already evaluated them (stabilised_lanes), else null: the same function
     // of the same state, so taking them changes no bit.
     const vec3<V>* start_other;
+    // Env: the lanes' area-to-mass coefficients (radiation pressure; no
+    // stabilised lane has drag, see stabilised_lanes).
+    const area_mass<V>* am = nullptr;
     vec3<V> last_position{};
     V last_r5{};
 
@@ -282,7 +291,7 @@ struct encke_force {
     vec3<V> scaled_at_rest(stage_index<J>, const V& h) noexcept {
         record(reference_position<J>());
         if constexpr (NB == 0) {
-            if (!Env || !stages[J].geopotential) return h_a0;
+            if (!Env || !has_environment(stages[J])) return h_a0;
         }
         return h * other_at<J>(last_position);
     }
@@ -295,7 +304,7 @@ struct encke_force {
     vec3<V> at_rest(stage_index<J>) noexcept {
         record(reference_position<J>());
         if constexpr (NB == 0) {
-            if (!Env || !stages[J].geopotential) return a0;
+            if (!Env || !has_environment(stages[J])) return a0;
         }
         return other_at<J>(last_position);
     }
@@ -322,7 +331,7 @@ struct encke_force {
         if constexpr (J == 0 && C[0] == 0.0) {
             if (start_other) return *start_other;
         }
-        return perturbing_acceleration<NB, Env>(r, a0, stages[J]);
+        return perturbing_acceleration<NB, Env>(r, a0, stages[J], am);
     }
 
     template <std::size_t J>
@@ -345,7 +354,7 @@ struct encke_force {
             const vec3<V> r = start + d;
             record(r);
             if constexpr (NB == 0) {
-                if (!stages[J].geopotential) return h_a0_or_a0;
+                if (!Env || !has_environment(stages[J])) return h_a0_or_a0;
             }
             return h * other_at<J>(r);
         }
@@ -359,10 +368,10 @@ struct encke_force {
         if (!L::all(small || !active)) g = L::select(small, g, battin_g_closed(q));
         const V cg = c * g;
         vec3<V> other;
-        if (NB == 0 && (!Env || !stages[J].geopotential))
+        if (NB == 0 && (!Env || !has_environment(stages[J])))
             other = h_a0_or_a0;
         else
-            other = h * perturbing_acceleration<NB, Env>(r, a0, stages[J]);
+            other = h * perturbing_acceleration<NB, Env>(r, a0, stages[J], am);
         return fma3(cg, rho, fma3(cg - c, d, other));
     }
 };
@@ -396,7 +405,7 @@ inline typename lane_ops<V>::mask clearly_dominant(const kepler_start<V>& k, con
     const V share = V(0.5 * central_dominance * mu / double(NB + 1)) * (k.inv_r0 * k.inv_r0);
     auto m = norm2(a0) <= share * share;
     if constexpr (Env) {
-        if (st.geopotential) return m && (share != share);  // none
+        if (has_environment(st)) return m && (share != share);  // none
     }
     static_for<NB>([&](auto b_index) {
         constexpr std::size_t b = decltype(b_index)::value;
@@ -421,15 +430,23 @@ struct mode_decision_options {
 // step start (not needed, so not formed, when no lane passes the threshold or
 // the mode is not automatic, or - exact_wanted false - when the bound of
 // clearly_dominant clears every lane that passes it).
+// Lanes with drag are never stabilised (neither `auto` nor `always`): the
+// drag needs the velocity at every stage, and the deviation's stages carry
+// only the deviation's (the reference orbit's velocity at interior stage
+// times is not formed). They integrate in Cowell form.
 template <int NB, bool Env, class V>
 inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, const vec3<V>& a0,
-                                                   const typename lane_ops<V>::mask& alive, const V& h,
+                                                   const typename lane_ops<V>::mask& alive_lanes, const V& h,
                                                    const stage_bodies& first_stage, const step_block& block,
                                                    const mode_decision_options& options, vec3<V>& other,
-                                                   bool& other_known) noexcept {
+                                                   bool& other_known, const area_mass<V>* am = nullptr) noexcept {
     using L = lane_ops<V>;
     other_known = false;
-    if (block.stabilise == stabilise_mode_code::off) return alive && (h != h);  // none
+    if (block.stabilise == stabilise_mode_code::off) return alive_lanes && (h != h);  // none
+    auto alive = alive_lanes;
+    if constexpr (Env) {
+        if (first_stage.atmosphere) alive = alive && !(am->cd > V(0.0));
+    }
     if (block.stabilise == stabilise_mode_code::always) return alive;
     const double mu = block.mu_central;
     const V inv_r = k.inv_r0;
@@ -442,7 +459,7 @@ inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, con
     auto m = alive && ((h * h) * n_sq > V(limit * limit));
     if (!options.central_only && L::any(m)) {
         if (!options.exact_wanted && L::all(clearly_dominant<NB, Env>(k, a0, first_stage, mu) || !m)) return m;
-        other = perturbing_acceleration<NB, Env>(k.r0(), a0, first_stage);
+        other = perturbing_acceleration<NB, Env>(k.r0(), a0, first_stage, am);
         other_known = true;
         // |other| <= 0.1 mu / r^2, squared: |other|^2 <= 0.01 mu^2 / r^4.
         const V inv_r2 = inv_r * inv_r;

@@ -8,6 +8,7 @@
 // mode.
 #pragma once
 
+#include "force_call.hpp"
 #include "gravity.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
@@ -19,6 +20,8 @@ struct cowell_force {
     double mu;                    // central body's GM
     const vec3<V>& h_a0;          // h a0, formed once per step by the caller
     V minus_mu_h;                 // -mu h of this step
+    // Env: the lanes' area-to-mass coefficients (drag, radiation pressure).
+    const area_mass<V>* am = nullptr;
     vec3<V> last_position{};
     V last_r5{};
     // |r|^2 at the last evaluation: for a step whose first one is at r
@@ -26,8 +29,13 @@ struct cowell_force {
     // (tile_runner.hpp).
     V last_r2{};
 
+    // The general kernels' functor takes the velocity too (drag).
+    static constexpr bool needs_velocity = Env;
+
     template <std::size_t J>
-    vec3<V> operator()(stage_index<J>, const vec3<V>& r) noexcept {
+    vec3<V> operator()(stage_index<J>, const vec3<V>& r) noexcept
+        requires(!Env)
+    {
         using L = lane_ops<V>;
         last_position = r;
         // (The same r2 and r2 sqrt(r2) as in acceleration(): the compiler
@@ -38,12 +46,27 @@ struct cowell_force {
         return acceleration<NB, Env>(r, a0, stages[J], mu);
     }
 
+    template <std::size_t J>
+    vec3<V> operator()(stage_index<J>, const vec3<V>& r, const vec3<V>& v) noexcept
+        requires Env
+    {
+        using L = lane_ops<V>;
+        last_position = r;
+        const V r2 = norm2(r);
+        last_r2 = r2;
+        const V r3 = r2 * L::sqrt(r2);
+        last_r5 = r2 * r3;
+        return fma3(V(-mu) / r3, r, others<J>(r, v));
+    }
+
     // h A(r), the stage increment of the Runge-Kutta steps: h is folded into
     // the central term's coefficient, -mu h / |r|^3, and into h a0, which
     // saves the three products h A per stage (of ~25 multiply-unit
     // operations per evaluation, which compete with the sqrt and div).
     template <std::size_t J>
-    vec3<V> scaled(stage_index<J>, const vec3<V>& r, const V& h) noexcept {
+    vec3<V> scaled(stage_index<J>, const vec3<V>& r, const V& h) noexcept
+        requires(!Env)
+    {
         using L = lane_ops<V>;
         last_position = r;
         const V r2 = norm2(r);
@@ -51,21 +74,40 @@ struct cowell_force {
         const V r3 = r2 * L::sqrt(r2);
         last_r5 = r2 * r3;
         const V k = minus_mu_h / r3;
-        if constexpr (NB == 0) {
-            if (!Env || !stages[J].geopotential) return fma3(k, r, h_a0);
-        }
-        return fma3(k, r, h * perturbing_acceleration<NB, Env>(r, a0, stages[J]));
+        if constexpr (NB == 0)
+            return fma3(k, r, h_a0);
+        else
+            return fma3(k, r, h * perturbing_acceleration<NB, Env>(r, a0, stages[J]));
+    }
+
+    template <std::size_t J>
+    vec3<V> scaled(stage_index<J>, const vec3<V>& r, const vec3<V>& v, const V& h) noexcept
+        requires Env
+    {
+        using L = lane_ops<V>;
+        last_position = r;
+        const V r2 = norm2(r);
+        last_r2 = r2;
+        const V r3 = r2 * L::sqrt(r2);
+        last_r5 = r2 * r3;
+        const V k = minus_mu_h / r3;
+        const stage_bodies& st = stages[J];
+        // Without any of the environment's forces at this stage the sum is
+        // the point-mass kernels' own (h a0 formed once per step).
+        if (NB == 0 && !st.geopotential && !st.atmosphere && !st.radiation_pressure) return fma3(k, r, h_a0);
+        return fma3(k, r, h * others<J>(r, v));
+    }
+
+  private:
+    // Everything but the central term: a0, third bodies, geopotential and
+    // radiation pressure (perturbing_acceleration), and drag.
+    template <std::size_t J>
+    vec3<V> others(const vec3<V>& r, const vec3<V>& v) const noexcept {
+        const stage_bodies& st = stages[J];
+        vec3<V> small = perturbing_acceleration<NB, Env>(r, a0, st, am);
+        if (st.atmosphere) small = small + drag_acceleration(r, v, am->cd, st);
+        return small;
     }
 };
-
-// h force(r) of any force functor; the functor's own `scaled` form where it
-// has one.
-template <class Force, std::size_t J, class V>
-inline vec3<V> scaled_force(Force& force, stage_index<J> j, const vec3<V>& r, const V& h) noexcept {
-    if constexpr (requires { force.scaled(j, r, h); })
-        return force.scaled(j, r, h);
-    else
-        return h * force(j, r);
-}
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

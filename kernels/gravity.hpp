@@ -4,6 +4,7 @@
 // common to all lanes and comes precomputed in stage_bodies.
 #pragma once
 
+#include "environment_lanes.hpp"
 #include "geopotential_lanes.hpp"
 #include "lane_math.hpp"
 
@@ -17,12 +18,18 @@ namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 // block_runner.hpp); only those carry the run-time test of st.geopotential,
 // whose out-of-line call would otherwise cost the point-mass kernels their
 // registers (RK4 two-body ~25% slower with the test in every stage).
+// With Env, also the solar radiation pressure of the lanes' cr_area_mass (am,
+// non-null in the general kernels): like the geopotential a function of the
+// position alone. (Drag, which needs the velocity, is added by the force
+// functors: force_models.hpp.)
 template <int NB, bool Env, class V>
-inline vec3<V> perturbing_acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st) noexcept {
+inline vec3<V> perturbing_acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st,
+                                       const area_mass<V>* am = nullptr) noexcept {
     using L = lane_ops<V>;
     vec3<V> small = a0;
     if constexpr (Env) {
         if (st.geopotential) small = small + geopotential_acceleration(r, st);
+        if (st.radiation_pressure) small = small + radiation_pressure_acceleration(r, am->cr, st);
     }
     static_for<NB>([&](auto b_index) {
         constexpr std::size_t b = decltype(b_index)::value;

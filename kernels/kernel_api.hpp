@@ -35,6 +35,28 @@ struct geopotential_field {
     const double* f_z;
 };
 
+// An atmosphere as the kernels read it (SPEC section 8): piecewise
+// exponential layers, rho = rho0_i exp(-(h - h0_i) / H_i) for h0_i <= h <
+// h0_{i+1}, the first layer also below its base, the last above its own.
+// Harris-Priester (Montenbruck & Gill 2000, sec. 3.5.2) is two such profiles
+// over the same heights, the antapex's (base_density, inverse_scale) and the
+// apex's (_max), mixed by the diurnal bulge, and zero outside (floor,
+// ceiling). Built once per run by the driver (src/environment/
+// atmosphere_layers.*); the arrays outlive every block.
+struct atmosphere_field {
+    std::size_t layers;            // >= 1
+    const double* base_height;     // h0_i, m, ascending
+    const double* base_density;    // rho0_i, kg/m^3
+    const double* inverse_scale;   // 1 / H_i, 1/m
+    const double* base_density_max;   // Harris-Priester's apex profile, else null
+    const double* inverse_scale_max;
+    double floor;    // m: zero density at or below (-inf: none)
+    double ceiling;  // m: zero density at or above (+inf: none)
+    // Harris-Priester: cos^n(psi/2) = ((1 + cos psi)/2)^(n/2), this n/2
+    // (a whole number); 0 without the bulge.
+    int bulge_power;
+};
+
 // Everything that is common to all lanes at one force-evaluation time, computed
 // once per stage by the driver: third-body positions and GM, and each body's
 // acceleration of the central body (the indirect term of SPEC section 1).
@@ -49,6 +71,16 @@ struct stage_bodies {
     // rotation at this stage's time, r_itrs = rotation r_gcrs (row-major).
     const geopotential_field* geopotential;
     double rotation[3][3];
+    // Drag (SPEC section 8), null when off: the run's atmosphere, the same
+    // pointer in every stage; the rotation above is then set too (its third
+    // row is the pole p of v_rel = v - omega_E p x r and of the height), and
+    // for Harris-Priester `apex`, the bulge's apex direction (GCRS, unit).
+    const atmosphere_field* atmosphere;
+    double apex[3];
+    // Solar radiation pressure: some lane has cr_area_mass > 0; `sun` the
+    // Sun's geocentric position (m) at this stage's time.
+    bool radiation_pressure;
+    double sun[3];
 };
 
 // Views of swarm_state's attitude arrays (SPEC section 5).
@@ -74,9 +106,12 @@ struct lane_arrays {
     double* stabilised_steps;  // steps taken in stabilised (Encke) mode, counted up
     double* event_time;        // when a lane that stopped with impact met the surface (s), else untouched
     lane_status* status;
-    // The rotational state; all null when the state has no attitude arrays
-    // (then the attitude kernels are not called).
+    // The rotational state; all null when the state has no attitude arrays.
     attitude_arrays attitude{};
+    // Per-lane C_D A/m and C_R A/m (m^2/kg); both null when the state has no
+    // area-to-mass arrays (no lane feels drag or radiation pressure).
+    const double* cd_area_mass = nullptr;
+    const double* cr_area_mass = nullptr;
 };
 
 // propagator_options' stabilisation mode, as plain data.
@@ -95,7 +130,26 @@ struct step_block {
     bool gravity_gradient;       // attitude lanes feel the gravity-gradient torque
     const double* t;             // start time of each step, n_steps (s): the impacts' event times
     double impact_radius;        // m, sqrt(impact_radius_sq)
+    // Decay (SPEC section 8; only with an atmosphere): a lane whose geodetic
+    // height at a step's end is below decay_altitude (m) stops with status
+    // decayed. -inf: no decay check.
+    double decay_altitude;
 };
+
+// The fraction of the Sun's disk seen from r (GCRS, m) with the Sun at sun:
+// SPEC section 8's nu, for the lanes that the kernels' algebraic tests find
+// neither in full sunlight nor in the umbra (the penumbra and annular
+// eclipses: rare). Defined in the library (src/environment/shadow_lanes.cpp),
+// scalar with libm, so every ISA gets the same value for the same lane.
+double partial_shadow_factor(const double (&r)[3], const double (&sun)[3]) noexcept;
+
+// When, within a step of length h from (r0, v0) to (r1, v1), the geodetic
+// height (about the pole p) first falls to `altitude`: the time in [0, h]
+// on the cubic Hermite interpolant of the two states, or h when the
+// interpolant stays above it. Scalar, in the library (src/decay_time.cpp),
+// for the lanes that decay.
+double decay_crossing_time(const double (&r0)[3], const double (&v0)[3], const double (&r1)[3],
+                           const double (&v1)[3], const double (&pole)[3], double altitude, double h) noexcept;
 
 // The time, within [0, h] (h of either sign), at which the two-body conic of
 // the state (r, v) first comes down to `radius` from above: 0 for a state
@@ -126,6 +180,12 @@ struct kernel_table {
     // functors run, for the tests and benchmarks.
     void (*geopotential_acceleration)(const stage_bodies& st, const double* x, const double* y, const double* z,
                                       double* ax, double* ay, double* az, std::size_t n) noexcept;
+    // Drag plus radiation pressure (GCRS, m/s^2) of lanes [0, n) with states
+    // {x, y, z, vx, vy, vz} and their coefficients, as above: the forces the
+    // stage's atmosphere and radiation_pressure switch on.
+    void (*environment_acceleration)(const stage_bodies& st, const double* const (&state)[6],
+                                     const double* cd_area_mass, const double* cr_area_mass, double* ax,
+                                     double* ay, double* az, std::size_t n) noexcept;
 };
 
 // One per ISA whose kernels are built, defined in the TU generated from

@@ -5,6 +5,7 @@
 // tile_runner.hpp).
 #pragma once
 
+#include "force_call.hpp"
 #include "lane_math.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
@@ -27,11 +28,17 @@ struct linear_step {
                       scratch<V>& s) noexcept {
         const V half_h = V(0.5) * h;
         if constexpr (J == 0) {
-            s.an = force(stage_index<J>{}, r);
+            s.an = force_at(force, stage_index<J>{}, r, [&] { return v; });
             // h v_n + (h^2/2) a_n, formed before it is added to r_n.
             s.dr = h * fma3(half_h, s.an, v);
         } else {
-            const vec3<V> a_end = force(stage_index<J>{}, r + s.dr);
+            // (Drag's velocity at the predicted end: v_n + h a_n, then v_n + dv.)
+            const vec3<V> a_end = force_at(force, stage_index<J>{}, r + s.dr, [&] {
+                if constexpr (J == 1)
+                    return fma3(h, s.an, v);
+                else
+                    return v + s.dv;
+            });
             s.dv = half_h * (s.an + a_end);
             s.dr = h * fma3(V(0.5), s.dv, v);
         }
@@ -62,14 +69,16 @@ struct quadratic_step {
     static void stage(const vec3<V>& r, const vec3<V>& v, const V& h, Force& force,
                       scratch<V>& s) noexcept {
         const V half_h = V(0.5) * h;
+        // (Drag's velocity at each predicted point: v_n + (t - t_n) a of the
+        // evaluation before.)
         if constexpr (J == 0) {
-            s.an = force(stage_index<J>{}, r);
+            s.an = force_at(force, stage_index<J>{}, r, [&] { return v; });
         } else if constexpr (J == 1) {
             const vec3<V> r_half = r + half_h * fma3(V(0.5) * half_h, s.an, v);
-            s.ah = force(stage_index<J>{}, r_half);
+            s.ah = force_at(force, stage_index<J>{}, r_half, [&] { return fma3(half_h, s.an, v); });
         } else {
             const vec3<V> r_end = r + h * fma3(half_h, s.ah, v);
-            s.a_end = force(stage_index<J>{}, r_end);
+            s.a_end = force_at(force, stage_index<J>{}, r_end, [&] { return fma3(h, s.ah, v); });
         }
     }
 

@@ -114,8 +114,8 @@ inline vec3<V> grouped_sum(const vec3<V>* k, const vec3<V>& init) noexcept {
         return init + grouped_sum<G>(k);
 }
 
-// The same method in Nystrom form. The acceleration depends on the position
-// only, so the velocity stages V_j = v + sum_i a_ji K_i (K_i = h A_i) can be
+// The same method in Nystrom form. The point masses' acceleration depends on
+// the position only, so the velocity stages V_j = v + sum_i a_ji K_i (K_i = h A_i) can be
 // substituted into the position stages:
 //   R_j = r + h (sum_i a_ji) v + h sum_k (A^2)_jk K_k,
 //   r1 = r + h (sum_j b_j) v + h sum_k (b A)_k K_k,   v1 = v + sum_j b_j K_j,
@@ -128,7 +128,9 @@ inline vec3<V> grouped_sum(const vec3<V>* k, const vec3<V>& init) noexcept {
 // sum to 1 - 2^-53, RK8's row of c = 0 to 2.8e-17), which would add a
 // spurious (1 - 2^-53) h v product or a v term to a stage at c = 0. (The
 // tableaux meet both to rounding: tests/test_rk_order_conditions checks the
-// row sums, and sum_j b_j = 1 is its order-1 condition.)
+// row sums, and sum_j b_j = 1 is its order-1 condition.) A force that depends
+// on the velocity too (drag) is given V_j itself (velocity_stage): the same
+// Runge-Kutta step of the first-order system.
 template <const auto& T>
 struct nystrom_coefficients {
     static constexpr std::size_t S = T.stages;
@@ -170,8 +172,10 @@ struct rk_step {
     template <std::size_t J, class V, class Force>
     static void stage(const vec3<V>& r, const vec3<V>& v, const V& h, Force& force,
                       scratch<V>& s) noexcept {
+        // The velocity stage V_j = v + sum_i a_ji K_i, for forces that need it.
+        auto velocity = [&] { return velocity_stage<J>(v, s); };
         if constexpr (J == 0) {
-            s.kv[0] = scaled_force(force, stage_index<J>{}, r, h);
+            s.kv[0] = scaled_force(force, stage_index<J>{}, r, h, velocity);
         } else if constexpr (T.c[J] != 0.0) {
             // R_j = r + (c_j h) (v + sum_k ((A^2)_jk / c_j) K_k): the velocity-
             // like sum is formed first and added to r last by one fused
@@ -186,12 +190,20 @@ struct rk_step {
                 constexpr std::size_t k = decltype(k_index)::value;
                 if constexpr (N.a2[J][k] != 0.0) sum = fma3(V(N.a2[J][k] / T.c[J]), s.kv[k], sum);
             });
-            s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(V(T.c[J]) * h, sum, r), h);
+            s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(V(T.c[J]) * h, sum, r), h, velocity);
         } else {
             // (c_j = 0 after the first stage: RK8's twelfth, Fehlberg's c_12 = 0.)
             vec3<V> increment = weighted_sum<J - 1>(N.a2[J], s.kv);
-            s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(h, increment, r), h);
+            s.kv[J] = scaled_force(force, stage_index<J>{}, fma3(h, increment, r), h, velocity);
         }
+    }
+
+    template <std::size_t J, class V>
+    static vec3<V> velocity_stage(const vec3<V>& v, const scratch<V>& s) noexcept {
+        if constexpr (J == 0)
+            return v;
+        else
+            return v + weighted_sum<J>(T.a[J], s.kv);
     }
 
     template <class V>
@@ -213,7 +225,7 @@ struct rk_step {
         if constexpr (at_rest<J>())
             s.kv[J] = force.scaled_at_rest(stage_index<J>{}, h);
         else
-            s.kv[J] = scaled_force(force, stage_index<J>{}, h * weighted_sum<J - 1>(N.a2[J], s.kv), h);
+            s.kv[J] = scaled_force(force, stage_index<J>{}, h * weighted_sum<J - 1>(N.a2[J], s.kv), h, no_velocity{});
     }
 
     template <class V>

@@ -7,6 +7,7 @@
 // "drift, then kick k"; finish() is the last drift.
 #pragma once
 
+#include "force_call.hpp"
 #include "lane_math.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
@@ -37,7 +38,9 @@ struct composition_step {
         } else {
             s.r = fma3(V(d) * h, s.v, s.r);
         }
-        s.v = fma3(V(C.w[K]) * h, force(stage_index<K>{}, s.r), s.v);
+        // (A velocity-dependent force, drag, sees the velocity before the
+        // kick: the leapfrog's explicit form, no longer symplectic for it.)
+        s.v = fma3(V(C.w[K]) * h, force_at(force, stage_index<K>{}, s.r, [&] { return s.v; }), s.v);
     }
 
     // From rest (Encke's deviation, kernels/encke.hpp: r = v = 0 at the step

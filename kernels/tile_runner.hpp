@@ -54,13 +54,15 @@ inline void order_tile_lanes(const lane_arrays& la, std::size_t first, std::size
         const vec3<V> r{L::load(la.x + i), L::load(la.y + i), L::load(la.z + i)};
         const vec3<V> v{L::load(la.vx + i), L::load(la.vy + i), L::load(la.vz + i)};
         const vec3<V> a0{L::load(la.ax0 + i), L::load(la.ay0 + i), L::load(la.az0 + i)};
+        area_mass<V> am{V(0.0), V(0.0)};
+        if (la.cd_area_mass != nullptr) am = {L::load(la.cd_area_mass + i), L::load(la.cr_area_mass + i)};
         kepler_start<V> k;
         set_kepler_start(k, r, v, mu_constants);
         vec3<V> other;
         bool other_known;
         const auto m =
             stabilised_lanes<NB, Env>(k, a0, L::load(ok) != V(0.0), V(block.h[0]), block.stages[0], block,
-                                 {.central_only = false, .exact_wanted = false}, other, other_known);
+                                 {.central_only = false, .exact_wanted = false}, other, other_known, &am);
         alignas(64) double e[W];
         L::store(e, L::select(m, V(1.0), V(0.0)));
         for (std::size_t j = 0; j < W; ++j) expected[l + j] = e[j] != 0.0;
@@ -210,6 +212,7 @@ public:
                     m_attitude[t].any = false;
                 }
             }
+            if constexpr (with_environment) load_environment(t);
             m_pure_kepler[t] = NB == 0 && !with_attitude &&
                                !L::any(b.a0.x != V(0.0) || b.a0.y != V(0.0) || b.a0.z != V(0.0));
             if constexpr (deferred_checks) m_closest_r2[t] = V(m_block.impact_radius_sq);
@@ -248,6 +251,9 @@ public:
             const batch_state<V>& b = m_batch[t];
             const lane_health<V> end = check_state(b.r, b.v, m_block);
             mask healthy = end.finite && m_closest_r2[t] >= V(m_block.impact_radius_sq);
+            if constexpr (with_environment) {
+                if (decay_active()) healthy = healthy && m_lowest_height[t] >= V(m_block.decay_altitude);
+            }
             if constexpr (with_attitude) {
                 const attitude_tile<AttStep, V>& at = m_attitude[t];
                 if (at.any) healthy = healthy && (attitude_finite(at.a.q, at.a.omega) || !at.a.has);
@@ -309,6 +315,62 @@ private:
             closest = L::min(closest, r2);
     }
 
+    const area_mass<V>* area_of(std::size_t t) const noexcept {
+        if constexpr (with_environment)
+            return &m_area[t];
+        else
+            return nullptr;
+    }
+
+    // Decay is checked with an atmosphere only (the driver sets the
+    // altitude to -inf otherwise).
+    bool decay_active() const noexcept { return m_block.decay_altitude > -std::numeric_limits<double>::infinity(); }
+
+    // The pole at step n (the third row of its first stage's GCRS -> ITRS
+    // rotation, set for every stage with an atmosphere): the height needs no
+    // more (environment_lanes.hpp).
+    const double (&pole_at(std::size_t n) const noexcept)[3] { return m_block.stages[n * E].rotation[2]; }
+
+    // Batch t's coefficients, and its lanes that arrive below the decay
+    // altitude: decayed at the block's start.
+    void load_environment(std::size_t t) noexcept {
+        batch_state<V>& b = m_batch[t];
+        const std::size_t* lane = lanes_of(t);
+        if (m_lanes.cd_area_mass != nullptr)
+            m_area[t] = {gather<V>(m_lanes.cd_area_mass, lane), gather<V>(m_lanes.cr_area_mass, lane)};
+        else
+            m_area[t] = {V(0.0), V(0.0)};
+        if (!decay_active()) return;
+        const mask low = b.alive && geodetic_height(b.r, pole_at(0)) < V(m_block.decay_altitude);
+        if (L::any(low)) {
+            retire_decayed(b, low);
+            record_event_times(t, low, m_block.t[0], 0.0);
+        }
+        if constexpr (deferred_checks) m_lowest_height[t] = V(std::numeric_limits<double>::infinity());
+    }
+
+    // The decay times of batch t's lanes that just stopped with decayed in
+    // step n, from (r0, v0) to (r1, v1): decay_crossing_time per lane.
+    void record_decay_times(std::size_t t, const mask& lanes, const vec3<V>& r0, const vec3<V>& v0,
+                            const vec3<V>& r1, const vec3<V>& v1, std::size_t n) noexcept {
+        alignas(64) double flag[W], s0[6][W], s1[6][W];
+        L::store(flag, L::select(lanes, V(1.0), V(0.0)));
+        const V* parts0[6] = {&r0.x, &r0.y, &r0.z, &v0.x, &v0.y, &v0.z};
+        const V* parts1[6] = {&r1.x, &r1.y, &r1.z, &v1.x, &v1.y, &v1.z};
+        for (int c = 0; c < 6; ++c) {
+            L::store(s0[c], *parts0[c]);
+            L::store(s1[c], *parts1[c]);
+        }
+        const std::size_t* lane = lanes_of(t);
+        for (std::size_t l = 0; l < W; ++l) {
+            if (flag[l] == 0.0) continue;
+            const double a[3] = {s0[0][l], s0[1][l], s0[2][l]}, va[3] = {s0[3][l], s0[4][l], s0[5][l]};
+            const double c[3] = {s1[0][l], s1[1][l], s1[2][l]}, vc[3] = {s1[3][l], s1[4][l], s1[5][l]};
+            m_lanes.event_time[lane[l]] =
+                m_block.t[n] + decay_crossing_time(a, va, c, vc, pole_at(n), m_block.decay_altitude, m_block.h[n]);
+        }
+    }
+
     // The event times of the lanes of batch t that just stopped with impact
     // in the step [t_start, t_start + h] (h = 0: at load, the event is at the
     // start), written to the arrays at once (a tile that checks every step
@@ -343,7 +405,7 @@ private:
             m_stabilised[t] = stabilised_lanes<NB, with_environment>(
                 m_start[t], b.a0, b.alive, in.h, in.bodies[0], m_block,
                 {.central_only = m_pure_kepler[t], .exact_wanted = stage_fractions<M>[0] == 0.0},
-                m_start_other[t], m_start_other_known[t]);
+                m_start_other[t], m_start_other_known[t], area_of(t));
             m_any_stabilised[t] = L::any(m_stabilised[t]);
             m_any_cowell[t] = L::any(b.alive && !m_stabilised[t]);
             // Stabilised lanes whose conic comes down to the surface within
@@ -375,7 +437,8 @@ private:
         vec3<V> position = b.r;  // the stage's absolute position, for the torque (set below)
         V position_r5 = V(1.0);  // |position|^5
         if (!stabilising || m_any_cowell[t]) {
-            cowell_force<NB, V, with_environment> force{b.a0, in.bodies, m_block.mu_central, b.h_a0, in.minus_mu_h};
+            cowell_force<NB, V, with_environment> force{b.a0,          in.bodies,       m_block.mu_central,
+                                                        b.h_a0,        in.minus_mu_h,   area_of(t)};
             Step::template stage<J>(b.r, b.v, in.h, force, m_cowell[t]);
             position = force.last_position;
             position_r5 = force.last_r5;
@@ -390,7 +453,8 @@ private:
                     &m_reference[t],
                     m_stabilised[t],
                     b.h_a0,
-                    m_start_other_known[t] ? &m_start_other[t] : nullptr};
+                    m_start_other_known[t] ? &m_start_other[t] : nullptr,
+                    area_of(t)};
                 deviation_stage<Step, J>(in.h, force, m_deviation[t]);
                 position = m_any_cowell[t] ? select3(m_stabilised[t], force.last_position, position)
                                            : force.last_position;
@@ -432,6 +496,10 @@ private:
             }
             if constexpr (deferred_checks) {
                 if (!start_r2_reused || !next_step) m_closest_r2[t] = L::min(m_closest_r2[t], norm2(r1));
+                if constexpr (with_environment) {
+                    if (decay_active())
+                        m_lowest_height[t] = L::min(m_lowest_height[t], geodetic_height(r1, pole_at(n)));
+                }
                 if constexpr (stabilising)
                     m_closest_r2[t] = L::select(m_crossing[t], V(0.0), m_closest_r2[t]);
                 b.r = r1;
@@ -470,6 +538,12 @@ private:
                 mask crossed = m_step_min_r2[t] < V(m_block.impact_radius_sq);
                 if constexpr (stabilising) crossed = crossed || m_crossing[t];
                 const mask was_alive = b.alive;
+                // Lanes whose step ends below the decay altitude.
+                mask low = b.alive && !b.alive;
+                if constexpr (with_environment) {
+                    if (decay_active()) low = geodetic_height(r1, pole_at(n)) < V(m_block.decay_altitude);
+                }
+                const vec3<V> r0 = b.r, v0 = b.v;
                 bool accepted = false;
                 if constexpr (with_attitude) {
                     attitude_tile<AttStep, V>& at = m_attitude[t];
@@ -477,13 +551,17 @@ private:
                         quat<V> q1;
                         vec3<V> w1;
                         AttStep::finish(at.a, in.h, at.s, q1, w1);
-                        accept_coupled_step(b, at, r1, v1, q1, w1, crossed, m_block);
+                        accept_coupled_step(b, at, r1, v1, q1, w1, crossed, m_block, low);
                         accepted = true;
                     }
                 }
-                if (!accepted) accept_step(b, r1, v1, crossed, m_block);
+                if (!accepted) accept_step(b, r1, v1, crossed, m_block, low);
                 const mask impacted = was_alive && !b.alive && b.code == V(double(lane_status::impact));
                 if (L::any(impacted)) record_event_times(t, impacted, m_block.t[n], m_block.h[n]);
+                if constexpr (with_environment) {
+                    const mask decayed = was_alive && !b.alive && b.code == V(double(lane_status::decayed));
+                    if (L::any(decayed)) record_decay_times(t, decayed, r0, v0, r1, v1, n);
+                }
             }
             if constexpr (stabilising)
                 b.stabilised = L::select(m_stabilised[t] && b.alive, b.stabilised + V(1.0), b.stabilised);
@@ -517,6 +595,11 @@ private:
     V m_closest_r2[T];   // deferred checks: the smallest |r1|^2 (and stage sample) of the block so far
     V m_step_min_r2[T];  // checks every step: the smallest Cowell stage sample of this step
     mask m_crossing[T];  // stabilised lanes whose conic crosses the surface in this step
+    // General kernels: the lanes' area-to-mass coefficients, and (deferred
+    // checks, with decay) the lowest geodetic height at the block's step ends.
+    static constexpr std::size_t TE = with_environment ? T : 1;
+    area_mass<V> m_area[TE];
+    V m_lowest_height[TE];
 };
 
 }  // namespace swarmprop::kernels::SWARMPROP_KERNEL_NS

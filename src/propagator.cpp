@@ -14,14 +14,17 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
 #include "attitude_checks.hpp"
 #include "body_ephemeris.hpp"
 #include "domain_checks.hpp"
+#include "environment/atmosphere_layers.hpp"
 #include "environment/earth_orientation.hpp"
 #include "environment/geopotential.hpp"
+#include "environment/harris_priester.hpp"
 #include "evaluation_times.hpp"
 #include "kernel_dispatch.hpp"
 #include "swarmprop/constants.hpp"
@@ -137,6 +140,10 @@ struct propagator::impl {
     std::unique_ptr<detail::geopotential> geopotential;
     kernels::geopotential_field field{};
     std::unique_ptr<detail::earth_orientation_nodes> orientation;
+    // Drag (null when the atmosphere is off), and the Sun's positions for
+    // radiation pressure and Harris-Priester's bulge whatever the third bodies.
+    std::unique_ptr<detail::atmosphere_layers> atmosphere;
+    std::unique_ptr<detail::body_ephemeris> sun_ephemeris;
 
     // Runs steps k = 0 .. count-1 of a grid: step k starts at t_of(k) and lasts h_of(k).
     template <class TimeOf, class StepOf>
@@ -181,9 +188,23 @@ propagator::propagator(const propagator_options& options) : m_impl(std::make_uni
         const detail::gravity_field field = detail::read_gravity_field(path, degree);
         p.geopotential = std::make_unique<detail::geopotential>(field, degree);
         p.field = p.geopotential->kernel_view();
+    }
+    const environment_options& env = options.environment;
+    if (static_cast<int>(env.atmosphere) < 0 || static_cast<int>(env.atmosphere) > 3)
+        throw input_error("propagator_options.environment.atmosphere: not an atmosphere model");
+    if (env.atmosphere != atmosphere_model::off) {
+        if (!std::isfinite(env.decay_altitude) || env.decay_altitude < 0.0)
+            throw input_error("propagator_options.environment.decay_altitude = " + number_text(env.decay_altitude) +
+                              ": must be finite and >= 0 (m)");
+        p.atmosphere = std::make_unique<detail::atmosphere_layers>(env, "propagator_options.environment");
+    }
+    if (degree >= 2 || p.atmosphere)
         p.orientation =
             std::make_unique<detail::earth_orientation_nodes>(options.forces.epoch_jd_tt1, options.forces.epoch_jd_tt2);
-    }
+    force_model sun_only = options.forces;
+    sun_only.moon = false;
+    sun_only.sun = true;
+    p.sun_ephemeris = std::make_unique<detail::body_ephemeris>(sun_only);
 }
 
 void check_in_domain(const swarm_state& state, const std::string& origin) {
@@ -232,7 +253,15 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     propagation_summary summary;
     const int nb = options.forces.third_body_count();
     const bool attitude = state.has_attitude_arrays();
-    const kernels::block_kernel kernel = attitude || geopotential
+    // Radiation pressure: some lane has cr_area_mass > 0 (its drag needs only
+    // the atmosphere).
+    bool radiation_pressure = false;
+    if (state.has_area_mass_arrays()) {
+        const double* cr = state.data(area_mass_component::cr_area_mass);
+        for (std::size_t i = 0; i < state.size() && !radiation_pressure; ++i) radiation_pressure = cr[i] > 0.0;
+    }
+    const bool environment = geopotential || atmosphere || radiation_pressure;
+    const kernels::block_kernel kernel = attitude || environment
                                              ? table->run_general[static_cast<int>(options.method)][nb]
                                              : table->run[static_cast<int>(options.method)][nb];
     const std::size_t evals = fractions.size();
@@ -243,13 +272,17 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
                                state.data(component::ax0), state.data(component::ay0),
                                state.data(component::az0), state.data(component::stabilised_steps),
                                state.data(component::event_time), state.status_data(),            attitude_views(state)};
+    if (state.has_area_mass_arrays()) {
+        lanes.cd_area_mass = state.data(area_mass_component::cd_area_mass);
+        lanes.cr_area_mass = state.data(area_mass_component::cr_area_mass);
+    }
     const std::size_t padded = state.padded_size();
     const std::size_t tiles = (padded + tile_lanes - 1) / tile_lanes;
 
     // Steps per chunk: whole blocks within the stage budget (two-body
     // without geopotential: one block of unused stage data, whose
     // geopotential pointer is null, serves every block).
-    const bool per_stage = nb > 0 || geopotential;
+    const bool per_stage = nb > 0 || environment;
     const std::size_t step_bytes = evals * sizeof(kernels::stage_bodies);
     const std::size_t chunk_steps =
         !per_stage ? max_chunk_steps
@@ -266,7 +299,11 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
     stages.resize((!per_stage ? steps_per_block : chunk_blocks * steps_per_block) * evals);
     // (The vector is the thread's: a previous call may have left a field there.)
     if (!per_stage)
-        for (kernels::stage_bodies& st : stages) st.geopotential = nullptr;
+        for (kernels::stage_bodies& st : stages) {
+            st.geopotential = nullptr;
+            st.atmosphere = nullptr;
+            st.radiation_pressure = false;
+        }
     h.resize(chunk);
     t_start.resize(chunk);
     blocks.resize(chunk_blocks);
@@ -283,12 +320,30 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
                 const double te = t + fractions[e] * h[k];
                 kernels::stage_bodies& st = stages[k * evals + e];
                 st = detail::stage_bodies_at(options.forces, *ephemeris, te);
-                if (!geopotential) continue;
                 // Once per stage time for all lanes (SPEC section 8).
-                st.geopotential = &field;
-                const Eigen::Matrix3d m = orientation->at(te).gcrs_to_itrs;
-                for (int i = 0; i < 3; ++i)
-                    for (int j = 0; j < 3; ++j) st.rotation[i][j] = m(i, j);
+                if (geopotential) st.geopotential = &field;
+                Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+                if (orientation) {
+                    m = orientation->at(te).gcrs_to_itrs;
+                    for (int i = 0; i < 3; ++i)
+                        for (int j = 0; j < 3; ++j) st.rotation[i][j] = m(i, j);
+                }
+                if (!atmosphere && !radiation_pressure) continue;
+                const auto sun_at = sun_ephemeris->at(te).sun;
+                const Eigen::Vector3d sun(sun_at[0], sun_at[1], sun_at[2]);
+                st.radiation_pressure = radiation_pressure;
+                for (int c = 0; c < 3; ++c) st.sun[c] = sun[c];
+                if (!atmosphere) continue;
+                st.atmosphere = &atmosphere->field();
+                // Harris-Priester's apex: the Sun's direction turned by the lag
+                // about the pole (harris_priester.hpp), as a GCRS unit vector.
+                const Eigen::Vector3d s_itrs = (m * sun).normalized();
+                const double lag = detail::harris_priester_lag_deg * 3.14159265358979323846 / 180.0;
+                const double cl = std::cos(lag), sl = std::sin(lag);
+                const Eigen::Vector3d apex_itrs(cl * s_itrs.x() - sl * s_itrs.y(), sl * s_itrs.x() + cl * s_itrs.y(),
+                                                s_itrs.z());
+                const Eigen::Vector3d apex = m.transpose() * apex_itrs;
+                for (int c = 0; c < 3; ++c) st.apex[c] = apex[c];
             }
         }
         const std::size_t n_blocks = (n + steps_per_block - 1) / steps_per_block;
@@ -301,7 +356,9 @@ propagation_summary propagator::impl::run(swarm_state& state, std::size_t count,
                                             options.stabilise_threshold,
                                             options.gravity_gradient,
                                             t_start.data() + k0,
-                                            constants::earth_mean_radius};
+                                            constants::earth_mean_radius,
+                                            atmosphere ? options.environment.decay_altitude
+                                                       : -std::numeric_limits<double>::infinity()};
         }
         // Each tile runs all blocks of the chunk; its lanes stay in L2 between
         // blocks. (A pointer, not the thread_local: inside a lambda run by a

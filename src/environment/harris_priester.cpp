@@ -9,11 +9,7 @@ namespace swarmprop::detail {
 
 namespace {
 
-struct hp_row {
-    double h_km;
-    double rho_min;  // g/km^3 = 1e-12 kg/m^3, antapex
-    double rho_max;  // apex
-};
+using hp_row = harris_priester_row;  // g/km^3 = 1e-12 kg/m^3
 
 // Montenbruck & Gill (2000), Table 3.8, mean solar activity.
 constexpr std::array<hp_row, 50> hp_table{{
@@ -54,6 +50,8 @@ profile_pair profiles(double height) noexcept {
 }
 
 }  // namespace
+
+std::span<const harris_priester_row> harris_priester_table() noexcept { return hp_table; }
 
 double harris_priester_minimum(double height) noexcept { return profiles(height).minimum; }
 double harris_priester_maximum(double height) noexcept { return profiles(height).maximum; }

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 
 namespace swarmprop::detail {
 
@@ -33,5 +34,15 @@ double harris_priester_density(double height, const Eigen::Vector3d& r_itrs, con
 // density at h, 0 outside (100 km, 1000 km). For tests.
 double harris_priester_minimum(double height) noexcept;
 double harris_priester_maximum(double height) noexcept;
+
+// The table itself (Table 3.8): heights and the two densities, g/km^3
+// (= 1e-12 kg/m^3), ascending in height; for the kernels' layers
+// (atmosphere_layers.cpp).
+struct harris_priester_row {
+    double h_km;
+    double rho_min;  // antapex
+    double rho_max;  // apex
+};
+std::span<const harris_priester_row> harris_priester_table() noexcept;
 
 }  // namespace swarmprop::detail
