@@ -9,6 +9,7 @@
 #include <new>
 #include <string>
 
+#include "area_mass_checks.hpp"
 #include "attitude_checks.hpp"
 #include "swarmprop/errors.hpp"
 
@@ -22,6 +23,8 @@ const char* lane_status_name(lane_status s) noexcept {
             return "nonfinite";
         case lane_status::impact:
             return "impact";
+        case lane_status::decayed:
+            return "decayed";
         case lane_status::padding:
             return "padding";
     }
@@ -65,6 +68,10 @@ swarm_state::swarm_state(const swarm_state& other) {
         enable_attitude();
         std::memcpy(m_attitude, other.m_attitude, sizeof(double) * attitude_component_count * m_padded);
     }
+    if (other.m_area_mass != nullptr) {
+        enable_area_mass();
+        std::memcpy(m_area_mass, other.m_area_mass, sizeof(double) * area_mass_component_count * m_padded);
+    }
 }
 
 swarm_state& swarm_state::operator=(const swarm_state& other) {
@@ -80,11 +87,13 @@ swarm_state::swarm_state(swarm_state&& other) noexcept
       m_padded(other.m_padded),
       m_data(other.m_data),
       m_status(other.m_status),
-      m_attitude(other.m_attitude) {
+      m_attitude(other.m_attitude),
+      m_area_mass(other.m_area_mass) {
     other.m_size = other.m_padded = 0;
     other.m_data = nullptr;
     other.m_status = nullptr;
     other.m_attitude = nullptr;
+    other.m_area_mass = nullptr;
 }
 
 swarm_state& swarm_state::operator=(swarm_state&& other) noexcept {
@@ -93,6 +102,7 @@ swarm_state& swarm_state::operator=(swarm_state&& other) noexcept {
     std::swap(m_data, other.m_data);
     std::swap(m_status, other.m_status);
     std::swap(m_attitude, other.m_attitude);
+    std::swap(m_area_mass, other.m_area_mass);
     return *this;
 }
 
@@ -100,6 +110,7 @@ swarm_state::~swarm_state() {
     std::free(m_data);
     std::free(m_status);
     std::free(m_attitude);
+    std::free(m_area_mass);
 }
 
 void swarm_state::allocate(std::size_t lanes) {
@@ -120,7 +131,9 @@ void swarm_state::allocate(std::size_t lanes) {
     std::free(m_data);
     std::free(m_status);
     std::free(m_attitude);
+    std::free(m_area_mass);
     m_attitude = nullptr;
+    m_area_mass = nullptr;
     m_data = data;
     m_status = status;
     m_size = lanes;
@@ -137,6 +150,10 @@ void swarm_state::fill_padding() noexcept {
         m_status[i] = lane_status::padding;
     }
     fill_no_attitude(m_size, m_padded);
+    if (m_area_mass != nullptr) {
+        for (int c = 0; c < area_mass_component_count; ++c)
+            std::fill(m_area_mass + c * m_padded + m_size, m_area_mass + (c + 1) * m_padded, 0.0);
+    }
 }
 
 // Lanes [first, last) without attitude: q = identity, everything else 0.
@@ -208,6 +225,32 @@ void swarm_state::clear_attitude(std::size_t i) noexcept {
     fill_no_attitude(i, i + 1);
 }
 
+void swarm_state::enable_area_mass() {
+    if (m_area_mass != nullptr) return;
+    if (m_padded == 0) {  // a non-null marker, as for attitude: "the arrays exist"
+        m_area_mass = static_cast<double*>(aligned_bytes(alignment_bytes));
+        return;
+    }
+    m_area_mass = static_cast<double*>(aligned_bytes(sizeof(double) * area_mass_component_count * m_padded));
+    std::fill_n(m_area_mass, area_mass_component_count * m_padded, 0.0);
+}
+
+void swarm_state::set_area_mass(std::size_t i, double cd_area_mass, double cr_area_mass) {
+    if (i >= m_size)
+        throw input_error("set_area_mass: lane " + std::to_string(i) + " of " + std::to_string(m_size));
+    const double values[area_mass_component_count] = {cd_area_mass, cr_area_mass};
+    for (int c = 0; c < area_mass_component_count; ++c) {
+        if (const auto issue = detail::check_area_mass(values[c])) {
+            throw input_error("set_area_mass(lane " + std::to_string(i) + "): " +
+                              std::string(detail::area_mass_column_names[c]) + ": " + *issue);
+        }
+    }
+    if (m_area_mass == nullptr && cd_area_mass == 0.0 && cr_area_mass == 0.0) return;
+    enable_area_mass();
+    data(area_mass_component::cd_area_mass)[i] = cd_area_mass;
+    data(area_mass_component::cr_area_mass)[i] = cr_area_mass;
+}
+
 void swarm_state::resize(std::size_t lanes) {
     swarm_state next(lanes);
     const std::size_t keep = std::min(lanes, m_size);
@@ -218,6 +261,13 @@ void swarm_state::resize(std::size_t lanes) {
         next.enable_attitude();
         for (int c = 0; c < attitude_component_count; ++c)
             std::copy_n(m_attitude + c * m_padded, keep, next.m_attitude + c * next.m_padded);
+    }
+    if (m_area_mass != nullptr) {
+        next.enable_area_mass();
+        if (next.m_padded > 0 && m_padded > 0) {
+            for (int c = 0; c < area_mass_component_count; ++c)
+                std::copy_n(m_area_mass + c * m_padded, keep, next.m_area_mass + c * next.m_padded);
+        }
     }
     *this = std::move(next);
 }
@@ -255,7 +305,8 @@ void swarm_state::set_lane(std::size_t i, const Eigen::Vector3d& r, const Eigen:
 
 std::size_t swarm_state::bytes() const noexcept {
     const std::size_t attitude = m_attitude != nullptr ? sizeof(double) * attitude_component_count : 0;
-    return m_padded * (sizeof(double) * component_count + sizeof(lane_status) + attitude);
+    const std::size_t area_mass = m_area_mass != nullptr ? sizeof(double) * area_mass_component_count : 0;
+    return m_padded * (sizeof(double) * component_count + sizeof(lane_status) + attitude + area_mass);
 }
 
 }  // namespace swarmprop

@@ -15,6 +15,7 @@ enum class lane_status : std::uint8_t {
     ok = 0,
     nonfinite = 1,  // a step produced a NaN or infinity
     impact = 2,     // the lane's distance fell below the central body's radius
+    decayed = 3,    // the lane's geodetic height fell below environment_options::decay_altitude
     padding = 255,  // not an object: SIMD padding
 };
 
@@ -35,5 +36,11 @@ inline constexpr int component_count = 11;
 // body-frame torque t (tau0, N m) and the gravity-gradient damping (N m s).
 enum class attitude_component : int { qw, qx, qy, qz, wx, wy, wz, I1, I2, I3, tx, ty, tz, damping };
 inline constexpr int attitude_component_count = 14;
+
+// The optional per-lane area-to-mass ratios of SPEC section 8 (m^2/kg):
+// cd_area_mass = C_D A / m (drag), cr_area_mass = C_R A / m (solar radiation
+// pressure); 0 = that force is off for the lane.
+enum class area_mass_component : int { cd_area_mass, cr_area_mass };
+inline constexpr int area_mass_component_count = 2;
 
 }  // namespace swarmprop

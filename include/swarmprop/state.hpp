@@ -13,6 +13,10 @@
 // (enable_attitude, set_attitude); a state without them costs nothing extra.
 // In such a state a lane has attitude when its moments of inertia are
 // non-zero; the others hold q = (1,0,0,0) and zeros and are not rotated.
+//
+// Optional area-to-mass ratios (SPEC section 8): one more array per
+// area_mass_component, allocated the same way (enable_area_mass,
+// set_area_mass); lanes without a value, and pad lanes, hold 0 (no force).
 #pragma once
 
 #include <Eigen/Core>
@@ -108,9 +112,27 @@ public:
     // Takes the attitude away from a lane (it is then not rotated).
     void clear_attitude(std::size_t lane) noexcept;
 
+    // --- area-to-mass ratios (drag, solar radiation pressure) ---
+    bool has_area_mass_arrays() const noexcept { return m_area_mass != nullptr; }
+    // Allocates the arrays (every lane 0); no-op if there.
+    void enable_area_mass();
+    // The arrays (padded_size() elements); only when has_area_mass_arrays().
+    double* data(area_mass_component c) noexcept { return m_area_mass + area_mass_index(c) * m_padded; }
+    const double* data(area_mass_component c) const noexcept {
+        return m_area_mass + area_mass_index(c) * m_padded;
+    }
+    std::span<double> values(area_mass_component c) noexcept { return {data(c), m_size}; }
+    std::span<const double> values(area_mass_component c) const noexcept { return {data(c), m_size}; }
+    // Sets the lane's C_D A / m and C_R A / m (m^2/kg), allocating the arrays
+    // if needed (not for two zeros when they are absent: nothing to store).
+    // Throws input_error naming the lane and the value for a negative or
+    // non-finite value, or a lane out of range.
+    void set_area_mass(std::size_t lane, double cd_area_mass, double cr_area_mass);
+
 private:
     static constexpr int index(component c) noexcept { return static_cast<int>(c); }
     static constexpr int attitude_index(attitude_component c) noexcept { return static_cast<int>(c); }
+    static constexpr int area_mass_index(area_mass_component c) noexcept { return static_cast<int>(c); }
     void allocate(std::size_t lanes);
     void fill_padding() noexcept;
     void fill_no_attitude(std::size_t first, std::size_t last) noexcept;
@@ -120,6 +142,7 @@ private:
     double* m_data = nullptr;  // component_count * m_padded doubles
     lane_status* m_status = nullptr;
     double* m_attitude = nullptr;  // attitude_component_count * m_padded doubles, or null
+    double* m_area_mass = nullptr;  // area_mass_component_count * m_padded doubles, or null
 };
 
 }  // namespace swarmprop
