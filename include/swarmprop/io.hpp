@@ -14,6 +14,10 @@
 //     tx, ty, tz (constant body torque tau0, N m; default 0) and damping
 //       (gravity-gradient damping, N m s, >= 0; default 0).
 //   A row whose attitude fields are all empty is an object without attitude.
+//   optional area-to-mass ratios (SPEC section 8), each on its own:
+//     cd_area_mass (C_D A / m, m^2/kg, drag), cr_area_mass (C_R A / m, m^2/kg,
+//     solar radiation pressure); finite, >= 0; empty or 0 = no such force.
+//     The state gets the arrays only when some object has a non-zero value.
 // Numbers must parse completely (std::from_chars grammar, spaces around the
 // field allowed) and be finite; ids are unique and non-empty; no object may lie
 // inside the Earth (|r| < constants::earth_mean_radius). Fields may be quoted
@@ -30,12 +34,14 @@
 // as \x00), e.g.
 //   objects.csv:17: column 'vx': "1.2.3" is not a number
 //
-// Output: header `id,x,y,z,vx,vy,vz[,attitude][,extra...],stabilised_steps,status`,
+// Output: header
+// `id,x,y,z,vx,vy,vz[,attitude][,cd_area_mass,cr_area_mass][,extra...],stabilised_steps,status,t_event`,
 // one row per object in
 // lane order, numbers with 17 significant digits so that reading the file back
 // gives bit-identical doubles. [attitude] is all 14 attitude columns
 // (qw .. damping) when the state has attitude arrays, with empty fields for
-// objects without attitude. The file is replaced atomically: either the old
+// objects without attitude; the two area-to-mass columns when the state has
+// their arrays, a number (0 = none) for every object. The file is replaced atomically: either the old
 // content or the complete new one is there, never a partial file.
 #pragma once
 
@@ -92,7 +98,7 @@ struct named_column {
 // as it was, and the function throws: input_error for arguments that do not fit
 // (sizes, an unusable path), std::runtime_error for a failing write.
 // Columns: id, x..vz, the attitude columns (states with attitude arrays), the
-// extra columns, stabilised_steps, status, t_event: event_time - time_origin
+// area-to-mass columns (states with those arrays), the extra columns, stabilised_steps, status, t_event: event_time - time_origin
 // (the CLI passes the run's start: seconds after it), empty for lanes without
 // an event.
 SWARMPROP_API void write_objects_csv(const std::filesystem::path& path,

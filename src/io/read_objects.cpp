@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "area_mass_checks.hpp"
 #include "attitude_checks.hpp"
 #include "domain_checks.hpp"
 #include "io/csv_records.hpp"
@@ -32,6 +33,8 @@ using detail::attitude_column_names;
 constexpr std::size_t attitude_count = attitude_component_count;
 // qw .. I3 come together or not at all; tx, ty, tz, damping are optional with them.
 constexpr std::size_t attitude_required = static_cast<std::size_t>(attitude_component::I3) + 1;
+using detail::area_mass_column_names;
+constexpr std::size_t area_mass_count = area_mass_component_count;
 
 using detail::named;
 using detail::shown;
@@ -50,6 +53,7 @@ struct column_layout {
     std::array<std::optional<std::size_t>, numeric_count> numeric{};
     std::array<std::optional<std::size_t>, attitude_count> attitude{};
     bool has_attitude = false;
+    std::array<std::optional<std::size_t>, area_mass_count> area_mass{};
     std::size_t field_count = 0;
 };
 
@@ -113,6 +117,12 @@ private:
             for (std::size_t c = 0; c < attitude_count; ++c) {
                 if (name == attitude_column_names[c]) {
                     m_layout.attitude[c] = i;
+                    known = true;
+                }
+            }
+            for (std::size_t c = 0; c < area_mass_count; ++c) {
+                if (name == area_mass_column_names[c]) {
+                    m_layout.area_mass[c] = i;
                     known = true;
                 }
             }
@@ -187,6 +197,7 @@ private:
         }
         check_outside_earth(row.line, id, values);
         if (m_layout.has_attitude) read_attitude(row, id);
+        read_area_mass(row, id);
         m_ids.push_back(id);
         m_lines.push_back(row.line);
     }
@@ -270,6 +281,25 @@ private:
         m_attitude_present.push_back(true);
     }
 
+    // An object's C_D A / m and C_R A / m (either column may be absent, a
+    // field may be empty: 0, the force is off for the object).
+    void read_area_mass(const detail::csv_record& row, const std::string& id) {
+        for (std::size_t c = 0; c < area_mass_count; ++c) {
+            if (!m_layout.area_mass[c]) continue;
+            const std::size_t index = *m_layout.area_mass[c];
+            double value = 0.0;
+            if (!detail::trim_blanks(row.fields[index]).empty()) {
+                value = parse_field(row, index, area_mass_column_names[c]);
+                if (const auto issue = detail::check_area_mass(value)) {
+                    fail(row.line, "object " + named(id) + ": column '" + std::string(area_mass_column_names[c]) +
+                                       "': " + shown(row.fields[index]) + ": " + *issue);
+                }
+            }
+            if (value != 0.0) m_any_area_mass = true;
+            m_area_mass[c].push_back(value);
+        }
+    }
+
     object_table assemble() {
         object_table table;
         table.state = swarm_state(m_ids.size());
@@ -283,6 +313,16 @@ private:
                 if (!m_attitude_present[i]) continue;
                 for (int c = 0; c < attitude_component_count; ++c)
                     table.state.data(static_cast<attitude_component>(c))[i] = m_attitude_rows[i][c];
+            }
+        }
+        // Arrays only when some object has a value: a file whose columns hold
+        // zeros costs the state nothing (and propagates as one without them).
+        if (m_any_area_mass) {
+            table.state.enable_area_mass();
+            for (std::size_t c = 0; c < area_mass_count; ++c) {
+                if (!m_layout.area_mass[c]) continue;
+                std::copy(m_area_mass[c].begin(), m_area_mass[c].end(),
+                          table.state.data(static_cast<area_mass_component>(c)));
             }
         }
         table.ids = std::move(m_ids);
@@ -300,6 +340,8 @@ private:
     std::array<std::vector<double>, numeric_count> m_values;
     std::vector<std::array<double, attitude_count>> m_attitude_rows;
     std::vector<bool> m_attitude_present;
+    std::array<std::vector<double>, area_mass_count> m_area_mass;
+    bool m_any_area_mass = false;
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <string>
 #include <unordered_set>
 
+#include "area_mass_checks.hpp"
 #include "attitude_checks.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_text.hpp"
@@ -36,6 +37,9 @@ void check_arguments(std::span<const std::string> ids, const swarm_state& state,
     names.emplace(detail::event_time_column_name);
     if (state.has_attitude_arrays()) {
         for (const std::string_view name : detail::attitude_column_names) names.emplace(name);
+    }
+    if (state.has_area_mass_arrays()) {
+        for (const std::string_view name : detail::area_mass_column_names) names.emplace(name);
     }
     for (const named_column& column : extra_columns) {
         if (column.name.empty()) throw input_error("write_objects_csv: an extra column has no name");
@@ -84,6 +88,13 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
             buffer.append(name);
         }
     }
+    const bool area_mass = state.has_area_mass_arrays();
+    if (area_mass) {
+        for (const std::string_view name : detail::area_mass_column_names) {
+            buffer.push_back(',');
+            buffer.append(name);
+        }
+    }
     for (const named_column& column : extra_columns) {
         buffer.push_back(',');
         detail::append_field(buffer, column.name);
@@ -108,6 +119,12 @@ void emit_objects_csv(std::span<const std::string> ids, const swarm_state& state
             for (int c = 0; c < attitude_component_count; ++c) {
                 buffer.push_back(',');
                 if (has) detail::append_double(buffer, state.data(static_cast<attitude_component>(c))[lane]);
+            }
+        }
+        if (area_mass) {  // every object: 0 (no force) is a value the reader takes
+            for (int c = 0; c < area_mass_component_count; ++c) {
+                buffer.push_back(',');
+                detail::append_double(buffer, state.data(static_cast<area_mass_component>(c))[lane]);
             }
         }
         for (const named_column& column : extra_columns) {
