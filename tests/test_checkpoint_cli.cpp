@@ -215,8 +215,8 @@ TEST_CASE("checkpoint: damaged, foreign and mismatched snapshots are refused", "
     }
     SECTION("another format version or swarmprop version") {
         std::string bad = good;
-        bad[8] = 2;
-        check_refused(f, bad, {}, {"snapshot 'bad.bin': snapshot format version 2", "reads version 1 only"});
+        bad[8] = 1;  // the format before the environment (issue 20) was recorded
+        check_refused(f, bad, {}, {"snapshot 'bad.bin': snapshot format version 1", "reads version 2 only"});
         // (Same length as this build's version: 0.1.0+ and the sources' 16 hex digits.)
         check_refused(f, with_version(good, "0.1.0+0000000000000000"), {},
                       {"snapshot 'bad.bin': written by swarmprop 0.1.0+0000000000000000, this is swarmprop 0.1.0+",

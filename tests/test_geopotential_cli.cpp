@@ -53,8 +53,6 @@ TEST_CASE("cli: bad --geopotential and --gravity-model are refused", "[cli][geop
         {"no header", args_with({"--geopotential", "2", "--gravity-model", (models / "no_head.gfc").string()}),
          {"no_head.gfc", "end_of_head"}},
         {"empty path", args_with({"--geopotential", "2", "--gravity-model", ""}), {"--gravity-model ''"}},
-        {"with checkpoints", args_with({"--geopotential", "4", "--checkpoint", "c.snap", "--checkpoint-every", "60"}),
-         {"--geopotential 4", "--checkpoint"}},
     };
     const fs::path dir = fresh_scratch_dir("geopotential_cli", "bad");
     for (const bad_case& c : cases) {

@@ -1,10 +1,12 @@
-// `swarmprop models`: the gravity models `propagate --geopotential` can use.
+// `swarmprop models`: the gravity models `propagate --geopotential` can use
+// and the atmospheres of `--atmosphere`, with their sources.
 #include <cstdio>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "cli/text_table.hpp"
+#include "swarmprop/atmosphere.hpp"
 #include "swarmprop/environment.hpp"
 #include "swarmprop/errors.hpp"
 
@@ -28,7 +30,9 @@ int run_models(arguments args) {
                                "Lists the gravity model `propagate --geopotential N` reads when no\n"
                                "--gravity-model FILE is given (the shipped EGM2008 to degree 90): its file,\n"
                                "GM, reference radius and highest degree. N may be at most that degree (and\n"
-                               "120). A missing or malformed file is reported, exit status 2.",
+                               "120). A missing or malformed file is reported, exit status 2.\n"
+                               "Then the atmospheres `propagate --atmosphere NAME` knows, with their sources\n"
+                               "(any other NAME is a table file h0_km,rho0_kg_m3,H_km, SPEC section 8).",
                                no_options)
                        .c_str(),
                    stdout);
@@ -38,6 +42,11 @@ int run_models(arguments args) {
     text_table table({"model", "GM (m^3/s^2)", "radius (m)", "max degree", "file"});
     table.add_row({"default", shown(info.gm), shown(info.radius), std::to_string(info.max_degree), info.path});
     std::fputs(table.render().c_str(), stdout);
+    std::fputs("\n", stdout);
+    text_table atmospheres({"atmosphere", "heights", "source"});
+    for (const atmosphere_info& a : builtin_atmospheres()) atmospheres.add_row({a.name, a.range, a.source});
+    atmospheres.add_row({"FILE", "its rows", "a table h0_km,rho0_kg_m3,H_km (SPEC section 8)"});
+    std::fputs(atmospheres.render().c_str(), stdout);
     return 0;
 }
 

@@ -17,10 +17,12 @@
 #include "cli/cli_error.hpp"
 #include "cli/checkpoint_schedule.hpp"
 #include "cli/commands.hpp"
+#include "cli/environment_record.hpp"
 #include "cli/options.hpp"
 #include "cli/propagate_request.hpp"
 #include "cli/snapshot_file.hpp"
 #include "io/message_text.hpp"
+#include "swarmprop/atmosphere.hpp"
 #include "swarmprop/force_model.hpp"
 #include "swarmprop/io.hpp"
 #include "swarmprop/isa.hpp"
@@ -82,6 +84,15 @@ void print_summary(const propagate_request& request, const object_table& table, 
                                " force evaluations per step)");
     summary_line("bodies", bodies_name(request.options.forces));
     summary_line("earth gravity", gravity_model_name(request.options.environment));
+    summary_line("atmosphere", atmosphere_name(request.options.environment));
+    summary_line("decay altitude", format("%.17g", request.options.environment.decay_altitude) + " m");
+    if (table.state.has_area_mass_arrays()) {
+        std::size_t drag = 0, srp = 0;
+        for (const double b : table.state.values(area_mass_component::cd_area_mass)) drag += b > 0.0;
+        for (const double c : table.state.values(area_mass_component::cr_area_mass)) srp += c > 0.0;
+        summary_line("area-to-mass", std::to_string(drag) + " objects with drag, " + std::to_string(srp) +
+                                         " with SRP");
+    }
     std::size_t rotating = 0;
     for (std::size_t i = 0; i < table.ids.size(); ++i) rotating += table.state.has_attitude(i) ? 1 : 0;
     if (table.state.has_attitude_arrays()) {
@@ -164,14 +175,15 @@ int run_propagate(arguments args) {
                                "--duration D\n       [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
                                "       [--stabilise auto|off|always] [--stabilise-threshold X] [--gravity-gradient on|off]\n"
                                "       [--geopotential N [--gravity-model FILE]]\n"
+                               "       [--atmosphere off|exponential|harris-priester|FILE] [--decay-altitude H]\n"
                                "       [--checkpoint FILE --checkpoint-every T]\n"
                                "   or: swarmprop propagate --resume FILE --output OUT.csv [--threads N] [--checkpoint FILE]",
                                "Propagates every object of IN.csv from the epoch over D seconds in steps of S\n"
                                "seconds and writes the final states to OUT.csv in input order. Objects with\n"
                                "attitude columns have their orientation and angular velocity advanced with the\n"
                                "orbit by the same method (SPEC section 5). Objects that fail\n"
-                               "(impact, non-finite state) are frozen at their last good state and written with\n"
-                               "their status. With --checkpoint, a snapshot of the run replaces FILE after the\n"
+                               "(impact, decayed, non-finite state) are frozen at their last good state and written\n"
+                               "with their status. With --checkpoint, a snapshot of the run replaces FILE after the\n"
                                "first step ending at or after each multiple of T simulated seconds; --resume\n"
                                "FILE goes on from it and writes the output a run never interrupted writes, byte\n"
                                "for byte. Exit status: 0 on success (also with failed objects), 2 for a bad\n"
@@ -187,6 +199,7 @@ int run_propagate(arguments args) {
     if (!request.resume.empty()) {
         snapshot = read_snapshot(request.resume);
         adopt_snapshot(request, options, snapshot.run);
+        check_environment_files(snapshot.run, "snapshot '" + request.resume.string() + "'");
         if (snapshot.steps_total != grid_steps(request.duration, request.step))
             throw input_error("snapshot '" + request.resume.string() + "': " + std::to_string(snapshot.steps_total) +
                               " steps recorded, but its step and duration make " +
@@ -214,6 +227,7 @@ int run_propagate(arguments args) {
         if (!request.checkpoint.empty()) {
             // The input's identity, so that a resume given --input can tell it is the same.
             std::tie(snapshot.run.input_checksum, snapshot.run.input_bytes) = file_checksum(request.input);
+            record_environment_files(snapshot.run);
         }
         snapshot.steps_total = grid_steps(request.duration, request.step);
     }

@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <system_error>
 
 #include "cli/cli_error.hpp"
+#include "cli/environment_record.hpp"
 #include "cli/ephemeris_span.hpp"
 #include "cli/output_check.hpp"
 #include "cli/values.hpp"
+#include "swarmprop/atmosphere.hpp"
 #include "swarmprop/force_model.hpp"
 #include "swarmprop/isa.hpp"
 #include "swarmprop/methods.hpp"
@@ -23,9 +26,12 @@ namespace {
 constexpr option_spec specs[] = {
     {"input", "IN.csv",
      "objects: columns id,x,y,z,vx,vy,vz [ax0,ay0,az0] in m, m/s, m/s^2; optional attitude "
-     "qw,qx,qy,qz,wx,wy,wz,I1,I2,I3 [tx,ty,tz,damping]"},
+     "qw,qx,qy,qz,wx,wy,wz,I1,I2,I3 [tx,ty,tz,damping]; optional cd_area_mass, cr_area_mass (C_D A/m, "
+     "C_R A/m in m^2/kg: drag, radiation pressure)"},
     {"output", "OUT.csv",
-     "final states (id,x,y,z,vx,vy,vz[,attitude],stabilised_steps,status,t_event); replaced atomically", true},
+     "final states (id,x,y,z,vx,vy,vz[,attitude][,cd_area_mass,cr_area_mass],stabilised_steps,status,t_event); "
+     "replaced atomically",
+     true},
     {"method", "NAME", "integration method; `swarmprop methods` lists them"},
     {"step", "SECONDS", "step length, > 0"},
     {"duration", "SECONDS", "time to propagate, > 0; a remainder shortens the last step"},
@@ -42,6 +48,12 @@ constexpr option_spec specs[] = {
     {"gravity-model", "FILE",
      "ICGEM .gfc coefficients for --geopotential (default: the shipped EGM2008 to degree 90, "
      "`swarmprop models`)"},
+    {"atmosphere", "MODEL",
+     "drag on objects with cd_area_mass: off, exponential, harris-priester or FILE, a table "
+     "h0_km,rho0_kg_m3,H_km (`swarmprop models`; default off)"},
+    {"harris-priester-exponent", "N", "n of harris-priester's cos^n(psi/2) bulge, 2 .. 6 (default 6)"},
+    {"decay-altitude", "METRES",
+     "a lane whose geodetic height falls below it stops with status decayed, >= 0 (default 100000)"},
     {"checkpoint", "FILE",
      "write a restartable snapshot to FILE (atomically) after the first step ending at or after each "
      "multiple of --checkpoint-every"},
@@ -147,10 +159,32 @@ void parse_environment(const parsed_options& options, propagate_request& request
         if (file->empty()) throw usage_error("--gravity-model '': the path is empty");
         request.options.environment.gravity_model_path = *file;
     }
-    // Snapshots do not record the gravity model yet (issue 20, phase 1).
-    if (request.options.environment.geopotential_degree >= 2 && (options.has("checkpoint") || options.has("resume")))
-        throw usage_error("--geopotential " + *options.value("geopotential") +
-                          ": not yet with --checkpoint or --resume (snapshots do not record the gravity model)");
+    environment_options& env = request.options.environment;
+    if (const auto text = options.value("atmosphere")) {
+        if (text->empty()) throw usage_error("--atmosphere '': expected off, exponential, harris-priester or a file");
+        if (const auto model = parse_atmosphere_model(*text)) {
+            env.atmosphere = *model;
+        } else {
+            // Anything else names a table: read and checked now, so that a
+            // malformed one costs no run time (its messages name file:line).
+            std::error_code ec;
+            if (!std::filesystem::exists(*text, ec))
+                throw usage_error("--atmosphere \"" + *text +
+                                  "\": not off, exponential or harris-priester, and no such file");
+            read_atmosphere_table_info(*text);
+            env.atmosphere = atmosphere_model::table;
+            env.atmosphere_table_path = *text;
+        }
+    }
+    if (const auto text = options.value("harris-priester-exponent")) {
+        const double n = positive_number(*text, "harris-priester-exponent");
+        if (n < 2.0 || n > 6.0)
+            throw usage_error("--harris-priester-exponent \"" + *text +
+                              "\": must be 2 .. 6 (Montenbruck & Gill: 2 low inclination, 6 polar)");
+        env.harris_priester_exponent = n;
+    }
+    if (const auto text = options.value("decay-altitude"))
+        env.decay_altitude = non_negative_number(*text, "decay-altitude");
 }
 
 void parse_threads(const parsed_options& options, propagate_request& request) {
@@ -261,6 +295,19 @@ void adopt_snapshot(propagate_request& request, const parsed_options& options, c
         refuse("gravity-gradient", run.gravity_gradient ? "on" : "off");
     // sse2 rounds differently from the FMA ISAs: the snapshot's ISA goes on.
     if (options.has("isa") && *given.kernel_isa != *parsed_isa) refuse("isa", run.isa);
+    const environment_options recorded = snapshot_environment(run, snapshot);
+    const environment_options& env = given.environment;
+    if (options.has("geopotential") && std::uint64_t(env.geopotential_degree) != run.geopotential_degree)
+        refuse("geopotential", std::to_string(run.geopotential_degree));
+    if (options.has("gravity-model") && env.gravity_model_path != run.gravity_model_path)
+        refuse("gravity-model", run.gravity_model_path.empty() ? "(none: the default)" : run.gravity_model_path);
+    if (options.has("atmosphere") && (env.atmosphere != recorded.atmosphere ||
+                                      env.atmosphere_table_path != recorded.atmosphere_table_path))
+        refuse("atmosphere", run.atmosphere == "table" ? run.atmosphere_table_path : run.atmosphere);
+    if (options.has("harris-priester-exponent") && env.harris_priester_exponent != run.harris_priester_exponent)
+        refuse("harris-priester-exponent", number_text(run.harris_priester_exponent));
+    if (options.has("decay-altitude") && env.decay_altitude != run.decay_altitude)
+        refuse("decay-altitude", number_text(run.decay_altitude));
 
     request.options.method = *parsed_method;
     request.step = run.step;
@@ -272,6 +319,7 @@ void adopt_snapshot(propagate_request& request, const parsed_options& options, c
     request.options.gravity_gradient = run.gravity_gradient;
     require_isa(*parsed_isa, snapshot + " (made with --isa " + run.isa + ", which a resumed run keeps)");
     request.options.kernel_isa = *parsed_isa;
+    request.options.environment = recorded;
     if (!options.has("checkpoint-every")) request.checkpoint_every = run.checkpoint_every;
     if (!options.has("checkpoint")) {
         request.checkpoint = request.resume;
@@ -296,6 +344,13 @@ snapshot_run snapshot_settings(const propagate_request& request) {
     run.gravity_gradient = request.options.gravity_gradient;
     run.checkpoint_every = request.checkpoint_every;
     run.input_path = request.input.string();
+    const environment_options& env = request.options.environment;
+    run.geopotential_degree = std::uint64_t(std::max(env.geopotential_degree, 0));
+    run.gravity_model_path = env.gravity_model_path;
+    run.atmosphere = atmosphere_option_name(env.atmosphere);
+    run.atmosphere_table_path = env.atmosphere_table_path;
+    run.harris_priester_exponent = env.harris_priester_exponent;
+    run.decay_altitude = env.decay_altitude;
     return run;
 }
 

@@ -39,7 +39,8 @@ propagate_request parse_request(const parsed_options& options);
 // For --resume: takes the run's settings from the snapshot. An option given
 // on the command line that determines the result (--method, --step,
 // --duration, --bodies, --epoch, --stabilise, --stabilise-threshold,
-// --gravity-gradient, --isa) must say what the snapshot says: otherwise
+// --gravity-gradient, --isa, --geopotential, --gravity-model, --atmosphere,
+// --harris-priester-exponent, --decay-altitude) must say what the snapshot says: otherwise
 // usage_error naming the option, its value and the snapshot's. Checkpoints go
 // on into the snapshot's file at its interval unless --checkpoint or
 // --checkpoint-every say otherwise.

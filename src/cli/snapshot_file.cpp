@@ -97,6 +97,16 @@ void encode(encoder<Sink>& e, const run_snapshot& s) {
     e.text(r.input_path);
     e.u64(r.input_bytes);
     e.u64(r.input_checksum);
+    e.u64(r.geopotential_degree);
+    e.text(r.gravity_model_path);
+    e.u64(r.gravity_model_bytes);
+    e.u64(r.gravity_model_checksum);
+    e.text(r.atmosphere);
+    e.text(r.atmosphere_table_path);
+    e.u64(r.atmosphere_table_bytes);
+    e.u64(r.atmosphere_table_checksum);
+    e.f64(r.harris_priester_exponent);
+    e.f64(r.decay_altitude);
     e.u64(s.steps_done);
     e.u64(s.steps_total);
     e.u64(s.lanes_failed);
@@ -105,6 +115,7 @@ void encode(encoder<Sink>& e, const run_snapshot& s) {
     const swarm_state& state = t.state;
     e.u64(state.size());
     e.u8(state.has_attitude_arrays());
+    e.u8(state.has_area_mass_arrays());
     e.u32(std::uint32_t(t.ignored_columns.size()));
     for (const std::string& name : t.ignored_columns) e.text(name);
     for (const std::string& id : t.ids) e.text(id);
@@ -112,6 +123,9 @@ void encode(encoder<Sink>& e, const run_snapshot& s) {
     for (int c = 0; c < component_count; ++c) e.doubles(state.values(static_cast<component>(c)));
     if (state.has_attitude_arrays())
         for (int c = 0; c < attitude_component_count; ++c) e.doubles(state.values(static_cast<attitude_component>(c)));
+    if (state.has_area_mass_arrays())
+        for (int c = 0; c < area_mass_component_count; ++c)
+            e.doubles(state.values(static_cast<area_mass_component>(c)));
     e.sink.put({reinterpret_cast<const char*>(state.status_data()), state.size()});
 }
 
@@ -168,6 +182,16 @@ void decode(decoder& d, run_snapshot& s) {
     r.input_path = d.text("the input path");
     r.input_bytes = d.u64("the input size");
     r.input_checksum = d.u64("the input checksum");
+    r.geopotential_degree = d.u64("the geopotential degree");
+    r.gravity_model_path = d.text("the gravity model path");
+    r.gravity_model_bytes = d.u64("the gravity model size");
+    r.gravity_model_checksum = d.u64("the gravity model checksum");
+    r.atmosphere = d.text("the atmosphere");
+    r.atmosphere_table_path = d.text("the atmosphere table path");
+    r.atmosphere_table_bytes = d.u64("the atmosphere table size");
+    r.atmosphere_table_checksum = d.u64("the atmosphere table checksum");
+    r.harris_priester_exponent = d.f64("the Harris-Priester exponent");
+    r.decay_altitude = d.f64("the decay altitude");
     s.steps_done = d.u64("the step reached");
     s.steps_total = d.u64("the step count");
     s.lanes_failed = d.u64("the failed-lane count");
@@ -180,6 +204,7 @@ void decode(decoder& d, run_snapshot& s) {
     // left is damage, not a reason to allocate terabytes.
     if (n > d.left() / 93) d.fail("object count " + std::to_string(n) + " does not fit the file's size");
     const bool attitude = d.u8("the attitude flag");
+    const bool area_mass = d.u8("the area-to-mass flag");
     object_table& t = s.objects;
     const auto ignored = d.raw<std::uint32_t>("the ignored columns");
     if (ignored > d.left() / 4) d.fail("ignored column count " + std::to_string(ignored) + " does not fit the file");
@@ -195,10 +220,16 @@ void decode(decoder& d, run_snapshot& s) {
         for (int c = 0; c < attitude_component_count; ++c)
             d.doubles(t.state.values(static_cast<attitude_component>(c)), "the attitude arrays");
     }
+    if (area_mass) {
+        t.state.enable_area_mass();
+        for (int c = 0; c < area_mass_component_count; ++c)
+            d.doubles(t.state.values(static_cast<area_mass_component>(c)), "the area-to-mass arrays");
+    }
     const std::string_view statuses = d.take(n, "the statuses");
     for (std::size_t i = 0; i < statuses.size(); ++i) {
         const auto status = static_cast<lane_status>(std::uint8_t(statuses[i]));
-        if (status != lane_status::ok && status != lane_status::nonfinite && status != lane_status::impact)
+        if (status != lane_status::ok && status != lane_status::nonfinite && status != lane_status::impact &&
+            status != lane_status::decayed)
             d.fail("object " + std::to_string(i) + " has status code " + std::to_string(std::uint8_t(statuses[i])));
         t.state.set_status(i, status);
     }

@@ -14,7 +14,7 @@
 namespace swarmprop::cli {
 
 // Bumped whenever the layout changes; a reader refuses every other version.
-inline constexpr std::uint32_t snapshot_format_version = 1;
+inline constexpr std::uint32_t snapshot_format_version = 2;
 
 // The settings of the run, as the CLI took them.
 struct snapshot_run {
@@ -34,6 +34,20 @@ struct snapshot_run {
     std::string input_path;         // for the summary
     std::uint64_t input_bytes = 0;  // identity of the input file
     std::uint64_t input_checksum = 0;
+
+    // The near-Earth environment (issue 20): a resume with another is
+    // refused, and so is one whose model files changed since (their checksum64
+    // and size; zeros when the run reads no such file).
+    std::uint64_t geopotential_degree = 0;
+    std::string gravity_model_path;  // as given: empty = the shipped default
+    std::uint64_t gravity_model_bytes = 0;
+    std::uint64_t gravity_model_checksum = 0;
+    std::string atmosphere = "off";  // "off", "exponential", "harris-priester" or "table"
+    std::string atmosphere_table_path;
+    std::uint64_t atmosphere_table_bytes = 0;
+    std::uint64_t atmosphere_table_checksum = 0;
+    double harris_priester_exponent = 6.0;
+    double decay_altitude = 100000.0;
 };
 
 struct run_snapshot {

@@ -32,6 +32,21 @@ double positive_number(std::string_view text, std::string_view option) {
     return value;
 }
 
+double non_negative_number(std::string_view text, std::string_view option) {
+    double value = 0.0;
+    switch (detail::parse_double(text, value)) {
+    case detail::number_status::ok:
+        break;
+    case detail::number_status::out_of_range:
+        throw usage_error(prefix(option, text) + "is out of the range of a double");
+    case detail::number_status::not_a_number:
+        throw usage_error(prefix(option, text) + "is not a number");
+    }
+    if (!std::isfinite(value)) throw usage_error(prefix(option, text) + "must be finite");
+    if (!(value >= 0.0)) throw usage_error(prefix(option, text) + "must not be negative");
+    return value;
+}
+
 unsigned positive_integer(std::string_view text, std::string_view option) {
     std::uint64_t value = 0;
     if (detail::parse_unsigned(text, value) != detail::number_status::ok || value == 0 ||
