@@ -110,9 +110,9 @@ add_custom_target(run_default
   COMMAND $<TARGET_FILE:swarmprop_cli> propagate
           --input ${PROJECT_SOURCE_DIR}/data/default_scenario.csv
           --output ${PROJECT_BINARY_DIR}/default_scenario_out.csv
-          --method rk4 --step 10 --duration 86400
+          --method rk4 --step 10 --duration 86400 --geopotential 8 --atmosphere exponential
   DEPENDS swarmprop_cli USES_TERMINAL
-  COMMENT "Propagating data/default_scenario.csv for one day (RK4, 10 s, Earth+Moon+Sun)")
+  COMMENT "Propagating data/default_scenario.csv for one day (RK4, 10 s, Earth+Moon+Sun, geopotential 8x8, exponential atmosphere)")
 
 include(cmake/swarmprop_install.cmake)
 

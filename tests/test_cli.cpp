@@ -718,6 +718,28 @@ TEST_CASE("cli: the scenario is reproducible and does not impact", "[cli][scenar
     }
     CHECK(lowest_perigee > 150e3);
 
+    // Area-to-mass per kind (scenario.hpp): C_D A/m and C_R A/m with C_D 2.2,
+    // C_R 1.3; satellites A/m 0.015, fragments log-uniform in 0.02 .. 0.1.
+    REQUIRE(table.state.has_area_mass_arrays());
+    const auto cd = table.state.values(area_mass_component::cd_area_mass);
+    const auto cr = table.state.values(area_mass_component::cr_area_mass);
+    double fragment_min = 1e300, fragment_max = 0.0;
+    for (std::size_t i = 0; i < table.ids.size(); ++i) {
+        const double area_mass = cd[i] / 2.2;
+        CHECK(cr[i] / 1.3 == Approx(area_mass).epsilon(1e-15));
+        if (i < 72 * 22) {
+            CHECK(area_mass == Approx(0.015).epsilon(1e-15));
+        } else {
+            fragment_min = std::min(fragment_min, area_mass);
+            fragment_max = std::max(fragment_max, area_mass);
+        }
+    }
+    CHECK(fragment_min >= 0.02 * (1 - 1e-15));
+    CHECK(fragment_max <= 0.1 * (1 + 1e-15));
+    CHECK(fragment_max / fragment_min > 4.0);  // spread over the range, not one value
+    const object_table other_seed = read_objects_csv(dir / "c.csv");
+    CHECK(other_seed.state.data(area_mass_component::cd_area_mass)[72 * 22] != cd[72 * 22]);
+
     CHECK(run_cli(dir, {"scenario", "--output", "d.csv", "--seed", "-1"}).exit_code == 2);
     CHECK_FALSE(fs::exists(dir / "d.csv"));
 

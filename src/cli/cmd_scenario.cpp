@@ -31,7 +31,10 @@ int run_scenario(arguments args) {
                                "  - 2000 fragments (ids deb-NNNN) of a breakup 3 h before the epoch of a parent\n"
                                "    on a circular 800 km, 98.6 deg sun-synchronous orbit, with isotropic\n"
                                "    delta-v (normal components, sigma 20 m/s, |dv| <= 150 m/s) and perigees\n"
-                               "    above 200 km, drifted to the epoch on two-body orbits.\n"
+                               "    above 200 km, drifted to the epoch on two-body orbits;\n"
+                               "  - columns cd_area_mass, cr_area_mass (C_D A/m, C_R A/m; C_D 2.2, C_R 1.3):\n"
+                               "    A/m 0.015 m^2/kg for the satellites, log-uniform 0.02 .. 0.1 for the\n"
+                               "    fragments (sources: README, \"Default scenario\").\n"
                                "Geocentric ICRF/J2000-equator axes, m and m/s, at the epoch given to\n"
                                "`propagate --epoch` (J2000.0 by default).",
                                scenario_options)

@@ -21,10 +21,13 @@ std::string numbered(const char* pattern, int a, int b = 0) {
     return text;
 }
 
-void add_object(scenario& out, std::size_t lane, std::string id, const cartesian_state& s) {
+// area_mass: A/m (m^2/kg); the columns get C_D A/m and C_R A/m.
+void add_object(const scenario_parameters& p, scenario& out, std::size_t lane, std::string id,
+                const cartesian_state& s, double area_mass) {
     out.ids.push_back(std::move(id));
     out.state.set_lane(lane, s.r, s.v);
     out.state.set_extra_acceleration(lane, Eigen::Vector3d::Zero());
+    out.state.set_area_mass(lane, p.drag_coefficient * area_mass, p.radiation_pressure_coefficient * area_mass);
 }
 
 double perigee_altitude(const cartesian_state& s) {
@@ -42,8 +45,8 @@ void add_constellation(const scenario_parameters& p, scenario& out, std::size_t&
             const double u = 360.0 * slot / p.satellites_per_plane + 360.0 * p.phasing * plane / total;
             const kepler_elements el{a, 0.0, p.shell_inclination_deg * degree, 360.0 * plane / p.planes * degree,
                                      0.0, u * degree};
-            add_object(out, lane++, numbered("const-P%02d-S%02d", plane + 1, slot + 1),
-                       to_cartesian(el, constants::mu_earth));
+            add_object(p, out, lane++, numbered("const-P%02d-S%02d", plane + 1, slot + 1),
+                       to_cartesian(el, constants::mu_earth), p.satellite_area_mass);
         }
     }
 }
@@ -54,6 +57,9 @@ void add_debris(const scenario_parameters& p, scenario& out, std::size_t& lane) 
                                     p.parent_latitude_argument_deg * degree};
     const cartesian_state parent = to_cartesian(parent_el, constants::mu_earth);
     normal_source normal(p.seed);
+    splitmix64 area_mass(p.seed ^ area_mass_stream);
+    const double log_min = std::log(p.fragment_area_mass_min);
+    const double log_span = std::log(p.fragment_area_mass_max) - log_min;
     // Rejection keeps the stream deterministic; the bound only guards against
     // parameters under which (almost) every draw is rejected.
     const long max_draws = 1000L * p.fragments + 1000;
@@ -69,8 +75,9 @@ void add_debris(const scenario_parameters& p, scenario& out, std::size_t& lane) 
         const cartesian_state at_breakup{parent.r, parent.v + delta_v};
         if (perigee_altitude(at_breakup) < p.min_perigee_altitude_m) continue;
         // Two-body drift conserves the orbit, hence the perigee checked above.
-        add_object(out, lane++, numbered("deb-%04d", k + 1),
-                   kepler_propagate(at_breakup, constants::mu_earth, p.breakup_before_epoch_s));
+        add_object(p, out, lane++, numbered("deb-%04d", k + 1),
+                   kepler_propagate(at_breakup, constants::mu_earth, p.breakup_before_epoch_s),
+                   std::exp(log_min + log_span * area_mass.next_open_unit()));
         ++k;
     }
 }

@@ -1,5 +1,6 @@
 // The default scenario: a Walker-delta constellation shell plus the debris
-// cloud of a breakup in a sun-synchronous orbit (data/README.md documents it).
+// cloud of a breakup in a sun-synchronous orbit, with area-to-mass ratios per
+// object kind (data/README.md documents it).
 #pragma once
 
 #include <cstdint>
@@ -36,8 +37,34 @@ struct scenario_parameters {
     double breakup_before_epoch_s = 3.0 * 3600.0;
     double min_perigee_altitude_m = 200e3;   // draws below are redrawn: the default run must not impact
 
+    // Area-to-mass ratios (the cd_area_mass = C_D A/m and cr_area_mass =
+    // C_R A/m columns, SPEC section 8), per object kind. Typical published
+    // values, not any particular object's (README, "Default scenario"):
+    // - C_D = 2.2, the conventional drag coefficient of a satellite in
+    //   free-molecular flow (Cook 1965; Vallado 2013, sec. 8.6.2; Montenbruck
+    //   & Gill 2000, sec. 3.5.2: "typically 1.5 .. 3.0", 2.0 .. 2.3 usual);
+    // - C_R = 1 + epsilon, 1 for an absorbing and 2 for a specularly
+    //   reflecting surface (Montenbruck & Gill 2000, sec. 3.4.1); 1.3 is a
+    //   typical mean of solar arrays and multi-layer insulation;
+    // - intact LEO satellites: A/m ~ 0.01 .. 0.02 m^2/kg (e.g. a ~260 kg
+    //   Starlink v1.0 with a few m^2 of mean cross-section); 0.015 here;
+    // - breakup fragments of catalogued size: A/m ~ 0.02 .. 0.1 m^2/kg, the
+    //   bulk of the NASA Standard Breakup Model's distribution for > 10 cm
+    //   fragments (Johnson, Krisko, Liou & Anz-Meador 2001, Adv. Space Res.
+    //   28(9)); drawn log-uniform in that range, one draw per fragment from
+    //   a stream of its own (seed ^ area_mass_stream), so that the
+    //   positions do not depend on it.
+    double drag_coefficient = 2.2;
+    double radiation_pressure_coefficient = 1.3;
+    double satellite_area_mass = 0.015;     // m^2/kg
+    double fragment_area_mass_min = 0.02;   // m^2/kg
+    double fragment_area_mass_max = 0.1;    // m^2/kg
+
     std::uint64_t seed = 20240601;
 };
+
+// XORed into the seed for the fragments' area-to-mass draws.
+inline constexpr std::uint64_t area_mass_stream = 0xa4ea2a55ULL;
 
 struct scenario {
     std::vector<std::string> ids;
