@@ -89,7 +89,7 @@ TEST_CASE("cli: bad --atmosphere, --decay-altitude and area-to-mass values are r
         {"decay altitude not a number", plain_objects, args_with({"--decay-altitude", "100km"}),
          {"--decay-altitude \"100km\"", "not a number"}},
         {"exponent beyond 6", plain_objects, args_with({"--harris-priester-exponent", "8"}),
-         {"--harris-priester-exponent \"8\"", "2 .. 6"}},
+         {"--harris-priester-exponent \"8\"", "2, 4 or 6"}},
         {"negative cd_area_mass", "id,x,y,z,vx,vy,vz,cd_area_mass\nsat-1,7000000,0,0,0,5000,5800,0.02\n"
                                   "deb-2,0,7100000,0,-7400,0,1200,-0.5\n",
          args_with({}), {"in.csv:3", "'deb-2'", "column 'cd_area_mass'", "-0.5"}},

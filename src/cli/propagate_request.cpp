@@ -51,7 +51,7 @@ constexpr option_spec specs[] = {
     {"atmosphere", "MODEL",
      "drag on objects with cd_area_mass: off, exponential, harris-priester or FILE, a table "
      "h0_km,rho0_kg_m3,H_km (`swarmprop models`; default off)"},
-    {"harris-priester-exponent", "N", "n of harris-priester's cos^n(psi/2) bulge, 2 .. 6 (default 6)"},
+    {"harris-priester-exponent", "N", "n of harris-priester's cos^n(psi/2) bulge: 2, 4 or 6 (default 6)"},
     {"decay-altitude", "METRES",
      "a lane whose geodetic height falls below it stops with status decayed, >= 0 (default 100000)"},
     {"checkpoint", "FILE",
@@ -178,9 +178,10 @@ void parse_environment(const parsed_options& options, propagate_request& request
     }
     if (const auto text = options.value("harris-priester-exponent")) {
         const double n = positive_number(*text, "harris-priester-exponent");
-        if (n < 2.0 || n > 6.0)
+        // (Even: the kernels raise (1 + cos psi)/2 to the whole power n/2.)
+        if (n != 2.0 && n != 4.0 && n != 6.0)
             throw usage_error("--harris-priester-exponent \"" + *text +
-                              "\": must be 2 .. 6 (Montenbruck & Gill: 2 low inclination, 6 polar)");
+                              "\": must be 2, 4 or 6 (Montenbruck & Gill: 2 low inclination, 6 polar)");
         env.harris_priester_exponent = n;
     }
     if (const auto text = options.value("decay-altitude"))
