@@ -94,8 +94,11 @@ inline V air_density(const V& h, const vec3<V>& r, const stage_bodies& st) noexc
 }
 
 // a = -(1/2) rho B |v_rel| v_rel, v_rel = v - omega_E p x r (SPEC section 8).
+// Not inlined (also not by the kernels' flatten), like the geopotential: a
+// hundred operations and more per call make the call free, and one copy per
+// TU instead of one per stage keeps the kernels' build time.
 template <class V>
-inline vec3<V> drag_acceleration(const vec3<V>& r, const vec3<V>& v, const V& cd_area_mass,
+[[gnu::noinline]] vec3<V> drag_acceleration(const vec3<V>& r, const vec3<V>& v, const V& cd_area_mass,
                                  const stage_bodies& st) noexcept {
     using L = lane_ops<V>;
     const double(&p)[3] = st.rotation[2];
@@ -142,9 +145,9 @@ inline V shadow_factor(const vec3<V>& r, const vec3<V>& to_sun, const V& d, cons
     return nu;
 }
 
-// a = nu P (AU/d)^2 C (r - r_sun)/d (SPEC section 8).
+// a = nu P (AU/d)^2 C (r - r_sun)/d (SPEC section 8). Not inlined, as drag.
 template <class V>
-inline vec3<V> radiation_pressure_acceleration(const vec3<V>& r, const V& cr_area_mass,
+[[gnu::noinline]] vec3<V> radiation_pressure_acceleration(const vec3<V>& r, const V& cr_area_mass,
                                                const stage_bodies& st) noexcept {
     using L = lane_ops<V>;
     const vec3<V> to_sun{V(st.sun[0]) - r.x, V(st.sun[1]) - r.y, V(st.sun[2]) - r.z};

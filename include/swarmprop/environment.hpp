@@ -1,8 +1,8 @@
 // The near-Earth environment of issue 20 (SPEC section 8): which forces beyond
 // the technote's point masses act, and their models (propagator_options::
-// environment). The kernels evaluate the geopotential (phase 1); the
-// atmosphere and decay fields below are the proposed contract of phase 2, not
-// yet consumed: setting them changes no propagation today.
+// environment), all evaluated per lane by the kernels: the geopotential,
+// drag with its atmosphere, solar radiation pressure, and decay (README
+// "Drag, radiation pressure, decay").
 //
 // Per-object quantities are not options but lane data (columns of the object
 // CSV, arrays of swarm_state): cd_area_mass = C_D A / m and cr_area_mass =
@@ -37,11 +37,12 @@ struct environment_options {
     // `--atmosphere off|exponential|harris-priester|FILE`.
     atmosphere_model atmosphere = atmosphere_model::off;
     std::string atmosphere_table_path;  // with atmosphere_model::table
-    // Harris-Priester's cos^n(psi/2) exponent: 2 (low inclination) .. 6 (polar).
+    // Harris-Priester's cos^n(psi/2) exponent: 2 (low inclination), 4 or 6
+    // (polar) from the CLI; the propagator takes any even whole number 2 .. 12.
     double harris_priester_exponent = 6.0;
 
-    // `--decay-altitude H`: a lane whose geodetic height falls below it
-    // (metres) stops with status `decayed`.
+    // `--decay-altitude H`: with an atmosphere, a lane whose geodetic height
+    // at a step's end is below it (metres) stops with status `decayed`.
     double decay_altitude = 100000.0;
 };
 
