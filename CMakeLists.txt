@@ -40,7 +40,10 @@ add_library(swarmprop_objects OBJECT ${SWARMPROP_LIBRARY_SOURCES})
 foreach(target swarmprop_objects swarmprop_atomic_file)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  target_compile_definitions(${target} PRIVATE SWARMPROP_BUILDING ${SWARMPROP_BUILT_ISA_DEFINITIONS})
+  target_compile_definitions(${target} PRIVATE SWARMPROP_BUILDING ${SWARMPROP_BUILT_ISA_DEFINITIONS}
+    # Where default_gravity_model_path() looks (src/environment/gravity_model_path.cpp).
+    SWARMPROP_DATA_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/swarmprop"
+    SWARMPROP_DATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}/data")
   target_compile_options(${target} PRIVATE ${SWARMPROP_FP_FLAGS} -Wall -Wextra)
   target_include_directories(${target} PRIVATE
     ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/kernels)
@@ -114,9 +117,9 @@ add_custom_target(run_default
   COMMAND $<TARGET_FILE:swarmprop_cli> propagate
           --input ${PROJECT_SOURCE_DIR}/data/default_scenario.csv
           --output ${PROJECT_BINARY_DIR}/default_scenario_out.csv
-          --method rk4 --step 10 --duration 86400
+          --method rk4 --step 10 --duration 86400 --geopotential 8 --atmosphere exponential
   DEPENDS swarmprop_cli USES_TERMINAL
-  COMMENT "Propagating data/default_scenario.csv for one day (RK4, 10 s, Earth+Moon+Sun)")
+  COMMENT "Propagating data/default_scenario.csv for one day (RK4, 10 s, Earth+Moon+Sun, geopotential 8x8, exponential atmosphere)")
 
 include(cmake/swarmprop_install.cmake)
 

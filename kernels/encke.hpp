@@ -252,11 +252,17 @@ inline V battin_g_closed(const V& q) noexcept {
     return q_poly / (p * (V(1.0) + p));
 }
 
+// Whether a stage has any of the environment's position-dependent forces
+// (the general kernels; drag is not among them for stabilised lanes).
+inline bool has_environment(const stage_bodies& st) noexcept {
+    return st.geopotential != nullptr || st.radiation_pressure || st.atmosphere != nullptr;
+}
+
 // The deviation's acceleration (see the top of this file). The steps ask for
 // h times it (scaled, the Runge-Kutta increments) or for it alone; both are
 //   c (g rho + (g - 1) d) + h (a0 + tidal terms at r),  c = h mu / rho^3,
 // i.e. h [-(mu/rho^3)(d - g r) + ...], with h folded into c and into h a0.
-template <int NB, class V, std::size_t E, const std::array<double, E>& C>
+template <int NB, class V, std::size_t E, const std::array<double, E>& C, bool Env = false>
 struct encke_force {
     const vec3<V>& start;  // the lanes' position at the step start, rho(0)
     const vec3<V>& a0;
@@ -268,6 +274,9 @@ struct encke_force {
     // already evaluated them (stabilised_lanes), else null: the same function
     // of the same state, so taking them changes no bit.
     const vec3<V>* start_other;
+    // Env: the lanes' area-to-mass coefficients (radiation pressure; no
+    // stabilised lane has drag, see stabilised_lanes).
+    const area_mass<V>* am = nullptr;
     vec3<V> last_position{};
     V last_r5{};
 
@@ -281,10 +290,10 @@ struct encke_force {
     template <std::size_t J>
     vec3<V> scaled_at_rest(stage_index<J>, const V& h) noexcept {
         record(reference_position<J>());
-        if constexpr (NB == 0)
-            return h_a0;
-        else
-            return h * other_at<J>(last_position);
+        if constexpr (NB == 0) {
+            if (!Env || !has_environment(stages[J])) return h_a0;
+        }
+        return h * other_at<J>(last_position);
     }
 
     // The acceleration itself at d = 0 (see composition_step's from_rest):
@@ -294,10 +303,10 @@ struct encke_force {
     template <std::size_t J>
     vec3<V> at_rest(stage_index<J>) noexcept {
         record(reference_position<J>());
-        if constexpr (NB == 0)
-            return a0;
-        else
-            return other_at<J>(last_position);
+        if constexpr (NB == 0) {
+            if (!Env || !has_environment(stages[J])) return a0;
+        }
+        return other_at<J>(last_position);
     }
 
     template <std::size_t J>
@@ -322,7 +331,7 @@ struct encke_force {
         if constexpr (J == 0 && C[0] == 0.0) {
             if (start_other) return *start_other;
         }
-        return perturbing_acceleration<NB>(r, a0, stages[J]);
+        return perturbing_acceleration<NB, Env>(r, a0, stages[J], am);
     }
 
     template <std::size_t J>
@@ -344,10 +353,10 @@ struct encke_force {
             // central term is exactly zero (q = g = 0 below): only the others.
             const vec3<V> r = start + d;
             record(r);
-            if constexpr (NB == 0)
-                return h_a0_or_a0;
-            else
-                return h * other_at<J>(r);
+            if constexpr (NB == 0) {
+                if (!Env || !has_environment(stages[J])) return h_a0_or_a0;
+            }
+            return h * other_at<J>(r);
         }
         const vec3<V>& rho = reference_position<J>();
         const vec3<V> r = rho + d;
@@ -359,10 +368,10 @@ struct encke_force {
         if (!L::all(small || !active)) g = L::select(small, g, battin_g_closed(q));
         const V cg = c * g;
         vec3<V> other;
-        if constexpr (NB == 0)
+        if (NB == 0 && (!Env || !has_environment(stages[J])))
             other = h_a0_or_a0;
         else
-            other = h * perturbing_acceleration<NB>(r, a0, stages[J]);
+            other = h * perturbing_acceleration<NB, Env>(r, a0, stages[J], am);
         return fma3(cg, rho, fma3(cg - c, d, other));
     }
 };
@@ -380,7 +389,9 @@ inline constexpr double central_dominance = 0.1;
 
 // Lanes whose central body dominates by a bound on the other accelerations
 // that takes no root or division, for a decision whose caller has no use for
-// their exact value. By the mean-value theorem on x/|x|^3 (whose Jacobian has
+// their exact value. The bound covers a0 and the third bodies only: with the
+// geopotential on it clears no lane, and every lane takes the exact test
+// (whose `other` includes the geopotential). By the mean-value theorem on x/|x|^3 (whose Jacobian has
 // norm 2/|x|^3), body b's tidal term at r obeys
 //   |tidal_b| <= 2 mu_b |r| / (|r_b| - |r|)^3   for |r| < |r_b|.
 // A lane with |a0| and every body's bound within a share 1/(NB + 1) of half
@@ -388,11 +399,14 @@ inline constexpr double central_dominance = 0.1;
 // rounding of either), so a lane this clears is decided as the exact test
 // decides it. LEO to GEO lanes with Moon and Sun are cleared by 2-3 orders of
 // magnitude; lanes near the Moon are not, and take the exact test.
-template <int NB, class V>
+template <int NB, bool Env, class V>
 inline typename lane_ops<V>::mask clearly_dominant(const kepler_start<V>& k, const vec3<V>& a0,
                                                    const stage_bodies& st, double mu) noexcept {
     const V share = V(0.5 * central_dominance * mu / double(NB + 1)) * (k.inv_r0 * k.inv_r0);
     auto m = norm2(a0) <= share * share;
+    if constexpr (Env) {
+        if (has_environment(st)) return m && (share != share);  // none
+    }
     static_for<NB>([&](auto b_index) {
         constexpr std::size_t b = decltype(b_index)::value;
         const V gap = V(st.distance[b]) - k.r0_norm;  // <= |r_b - r| (false below for gap <= 0)
@@ -416,15 +430,23 @@ struct mode_decision_options {
 // step start (not needed, so not formed, when no lane passes the threshold or
 // the mode is not automatic, or - exact_wanted false - when the bound of
 // clearly_dominant clears every lane that passes it).
-template <int NB, class V>
+// Lanes with drag are never stabilised (neither `auto` nor `always`): the
+// drag needs the velocity at every stage, and the deviation's stages carry
+// only the deviation's (the reference orbit's velocity at interior stage
+// times is not formed). They integrate in Cowell form.
+template <int NB, bool Env, class V>
 inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, const vec3<V>& a0,
-                                                   const typename lane_ops<V>::mask& alive, const V& h,
+                                                   const typename lane_ops<V>::mask& alive_lanes, const V& h,
                                                    const stage_bodies& first_stage, const step_block& block,
                                                    const mode_decision_options& options, vec3<V>& other,
-                                                   bool& other_known) noexcept {
+                                                   bool& other_known, const area_mass<V>* am = nullptr) noexcept {
     using L = lane_ops<V>;
     other_known = false;
-    if (block.stabilise == stabilise_mode_code::off) return alive && (h != h);  // none
+    if (block.stabilise == stabilise_mode_code::off) return alive_lanes && (h != h);  // none
+    auto alive = alive_lanes;
+    if constexpr (Env) {
+        if (first_stage.atmosphere) alive = alive && !(am->cd > V(0.0));
+    }
     if (block.stabilise == stabilise_mode_code::always) return alive;
     const double mu = block.mu_central;
     const V inv_r = k.inv_r0;
@@ -436,8 +458,8 @@ inline typename lane_ops<V>::mask stabilised_lanes(const kepler_start<V>& k, con
     const double limit = block.stabilise_threshold * 2.0 * 3.14159265358979323846;
     auto m = alive && ((h * h) * n_sq > V(limit * limit));
     if (!options.central_only && L::any(m)) {
-        if (!options.exact_wanted && L::all(clearly_dominant<NB>(k, a0, first_stage, mu) || !m)) return m;
-        other = perturbing_acceleration<NB>(k.r0(), a0, first_stage);
+        if (!options.exact_wanted && L::all(clearly_dominant<NB, Env>(k, a0, first_stage, mu) || !m)) return m;
+        other = perturbing_acceleration<NB, Env>(k.r0(), a0, first_stage, am);
         other_known = true;
         // |other| <= 0.1 mu / r^2, squared: |other|^2 <= 0.01 mu^2 / r^4.
         const V inv_r2 = inv_r * inv_r;

@@ -4,17 +4,33 @@
 // common to all lanes and comes precomputed in stage_bodies.
 #pragma once
 
+#include "environment_lanes.hpp"
+#include "geopotential_lanes.hpp"
 #include "lane_math.hpp"
 
 namespace swarmprop::kernels::SWARMPROP_KERNEL_NS {
 
-// Everything but the central body's point mass: a0 plus each third body's
-// tidal term. NB = number of third bodies (0, 1 or 2), a compile-time constant
-// so that the two-body kernel carries no third-body code at all.
-template <int NB, class V>
-inline vec3<V> perturbing_acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st) noexcept {
+// Everything but the central body's point mass: a0, the geopotential's
+// degrees 2..N when the run has one, plus each third body's tidal term.
+// NB = number of third bodies (0, 1 or 2), a compile-time constant so that the
+// two-body kernel carries no third-body code at all. Env: whether the kernel
+// can meet the environment's forces at all (the general kernels, see
+// block_runner.hpp); only those carry the run-time test of st.geopotential,
+// whose out-of-line call would otherwise cost the point-mass kernels their
+// registers (RK4 two-body ~25% slower with the test in every stage).
+// With Env, also the solar radiation pressure of the lanes' cr_area_mass (am,
+// non-null in the general kernels): like the geopotential a function of the
+// position alone. (Drag, which needs the velocity, is added by the force
+// functors: force_models.hpp.)
+template <int NB, bool Env, class V>
+inline vec3<V> perturbing_acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st,
+                                       const area_mass<V>* am = nullptr) noexcept {
     using L = lane_ops<V>;
     vec3<V> small = a0;
+    if constexpr (Env) {
+        if (st.geopotential) small = small + geopotential_acceleration(r, st);
+        if (st.radiation_pressure) small = small + radiation_pressure_acceleration(r, am->cr, st);
+    }
     static_for<NB>([&](auto b_index) {
         constexpr std::size_t b = decltype(b_index)::value;
         const vec3<V> d{V(st.position[b][0]) - r.x, V(st.position[b][1]) - r.y,
@@ -33,11 +49,11 @@ inline vec3<V> perturbing_acceleration(const vec3<V>& r, const vec3<V>& a0, cons
 // The small terms are summed first (a0 plus each body's tidal difference),
 // then added to the dominant central term, so they are not rounded away one by
 // one against ~9 m/s^2.
-template <int NB, class V>
+template <int NB, bool Env, class V>
 inline vec3<V> acceleration(const vec3<V>& r, const vec3<V>& a0, const stage_bodies& st,
                             double mu_central) noexcept {
     using L = lane_ops<V>;
-    const vec3<V> small = perturbing_acceleration<NB>(r, a0, st);
+    const vec3<V> small = perturbing_acceleration<NB, Env>(r, a0, st);
     const V r2 = norm2(r);
     const V k = V(-mu_central) / (r2 * L::sqrt(r2));
     return fma3(k, r, small);

@@ -17,6 +17,7 @@
 #include "cli/cli_error.hpp"
 #include "cli/checkpoint_schedule.hpp"
 #include "cli/commands.hpp"
+#include "cli/environment_record.hpp"
 #include "cli/options.hpp"
 #include "cli/progress_meter.hpp"
 #include "cli/propagate_request.hpp"
@@ -24,6 +25,7 @@
 #include "cli/snapshot_file.hpp"
 #include "cli/trajectory_run.hpp"
 #include "io/message_text.hpp"
+#include "swarmprop/atmosphere.hpp"
 #include "swarmprop/force_model.hpp"
 #include "swarmprop/io.hpp"
 #include "swarmprop/isa.hpp"
@@ -86,6 +88,16 @@ void print_summary(const propagate_request& request, const object_table& table, 
                                std::to_string(m.order) + ", " + std::to_string(m.evaluations_per_step) +
                                " force evaluations per step)");
     summary_line("bodies", bodies_name(request.options.forces));
+    summary_line("earth gravity", gravity_model_name(request.options.environment));
+    summary_line("atmosphere", atmosphere_name(request.options.environment));
+    summary_line("decay altitude", format("%.17g", request.options.environment.decay_altitude) + " m");
+    if (table.state.has_area_mass_arrays()) {
+        std::size_t drag = 0, srp = 0;
+        for (const double b : table.state.values(area_mass_component::cd_area_mass)) drag += b > 0.0;
+        for (const double c : table.state.values(area_mass_component::cr_area_mass)) srp += c > 0.0;
+        summary_line("area-to-mass", std::to_string(drag) + " objects with drag, " + std::to_string(srp) +
+                                         " with SRP");
+    }
     std::size_t rotating = 0;
     for (std::size_t i = 0; i < table.ids.size(); ++i) rotating += table.state.has_attitude(i) ? 1 : 0;
     if (table.state.has_attitude_arrays()) {
@@ -165,6 +177,19 @@ void print_summary(const propagate_request& request, const object_table& table, 
                                            : std::string()));
 }
 
+// The propagator; a gravity model it cannot use is reported as the option's.
+propagator make_engine(const propagate_request& request) {
+    const environment_options& env = request.options.environment;
+    if (env.geopotential_degree < 2) return propagator(request.options);
+    try {
+        return propagator(request.options);
+    } catch (const input_error& e) {
+        throw input_error("--geopotential " + std::to_string(env.geopotential_degree) + " --gravity-model '" +
+                          (env.gravity_model_path.empty() ? default_gravity_model_path() : env.gravity_model_path) +
+                          "': " + e.what());
+    }
+}
+
 }  // namespace
 
 int run_propagate(arguments args) {
@@ -173,6 +198,8 @@ int run_propagate(arguments args) {
         std::fputs(format_help("swarmprop propagate --input IN --output OUT.csv --method NAME --step S "
                                "--duration D\n       [--input-format FORMAT] [--bodies LIST] [--epoch ISO-8601] [--threads N] [--isa NAME]\n"
                                "       [--stabilise auto|off|always] [--stabilise-threshold X] [--gravity-gradient on|off]\n"
+                               "       [--geopotential N [--gravity-model FILE]]\n"
+                               "       [--atmosphere off|exponential|harris-priester|FILE] [--decay-altitude H]\n"
                                "       [--checkpoint FILE --checkpoint-every T]\n"
                                "       [--output-step DT [--output-format csv|oem|h5] [--frame gcrs|teme|itrs]]\n"
                                "   or: swarmprop propagate --resume FILE --output OUT.csv [--threads N] [--checkpoint FILE]",
@@ -182,7 +209,7 @@ int run_propagate(arguments args) {
                                "orbit by the same method (SPEC section 5). IN is our CSV or element sets (TLE,\n"
                                "OMM KVN/XML/JSON/CSV), which SGP4 takes from their epochs to the start; without\n"
                                "--epoch they start at the latest element-set epoch. Objects that fail (impact,\n"
-                               "non-finite state) are frozen at their last good state, those SGP4 refuses have\n"
+                               "decayed, non-finite state) are frozen at their last good state, those SGP4 refuses have\n"
                                "none; all are written with their status. With --checkpoint, a snapshot of the\n"
                                "run replaces FILE after the first step ending at or after each multiple of T\n"
                                "simulated seconds; --resume FILE goes on from it and writes the output a run\n"
@@ -203,6 +230,7 @@ int run_propagate(arguments args) {
     if (!request.resume.empty()) {
         snapshot = read_snapshot(request.resume);
         adopt_snapshot(request, options, snapshot.run);
+        check_environment_files(snapshot.run, "snapshot '" + request.resume.string() + "'");
         if (snapshot.steps_total != grid_steps(request.duration, request.step))
             throw input_error("snapshot '" + request.resume.string() + "': " + std::to_string(snapshot.steps_total) +
                               " steps recorded, but its step and duration make " +
@@ -219,7 +247,7 @@ int run_propagate(arguments args) {
     }
     // Before reading: a bad SWARMPROP_FORCE_ISA is reported without parsing a
     // large file first.
-    const propagator engine(request.options);
+    const propagator engine = make_engine(request);
     input_summary input;
     if (request.resume.empty()) {
         input_objects objects = read_run_input(request, options, input);
@@ -234,6 +262,7 @@ int run_propagate(arguments args) {
         if (!request.checkpoint.empty()) {
             // The input's identity, so that a resume given --input can tell it is the same.
             std::tie(snapshot.run.input_checksum, snapshot.run.input_bytes) = file_checksum(request.input);
+            record_environment_files(snapshot.run);
         }
         snapshot.steps_total = grid_steps(request.duration, request.step);
     }
