@@ -4,6 +4,7 @@
 // trajectory to O(h^4)); its height is sampled to find the first sub-interval
 // that ends below the altitude, then bisected. Scalar code for the handful of
 // lanes that decay, with the same arguments on every ISA.
+#include <Eigen/Geometry>  // cross(): declared by Eigen/Core, defined here
 #include <cmath>
 
 #include "environment/geodetic_height.hpp"
