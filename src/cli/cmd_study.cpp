@@ -95,8 +95,9 @@ study::study_settings parse_settings(const parsed_options& options) {
 int run_study(arguments args) {
     constexpr const char* synopsis =
         "swarmprop study technote --output DIR [--population N] [--steps LIST] [--methods LIST]\n"
-        "       [--days D] [--epoch ISO-8601] [--threads N]";
-    if (args.empty()) throw usage_error("missing the study's name (valid: technote)");
+        "       [--days D] [--epoch ISO-8601] [--threads N]\n"
+        "swarmprop study environment --output DIR [OPTIONS]   (swarmprop study environment --help)";
+    if (args.empty()) throw usage_error("missing the study's name (valid: technote, environment)");
     if (args.front() == "-h" || args.front() == "--help") {
         std::fputs(format_help(synopsis,
                                "Studies: technote - the accuracy study of the technote's Section 6 (Figures 1, 2):\n"
@@ -106,14 +107,17 @@ int run_study(arguments args) {
                                "osculating elements are sampled at every step. Writes DIR/accuracy.csv (the\n"
                                "technote orbit), DIR/population.csv (the spread over the population) and\n"
                                "DIR/summary.md (the claims of SPEC section 7 with their numbers); plot with\n"
-                               "/usr/bin/python3 scripts/plot_technote_study.py DIR. See docs/technote_study.md.",
+                               "/usr/bin/python3 scripts/plot_technote_study.py DIR. See docs/technote_study.md.\n"
+                               "environment - what each force of the near-Earth environment does to a Walker\n"
+                               "shell, breakup fragments and GEO debris in one day; see docs/environment_study.md.",
                                study_options)
                        .c_str(),
                    stdout);
         return exit_ok;
     }
+    if (args.front() == "environment") return run_study_environment(args.subspan(1));
     if (args.front() != "technote")
-        throw usage_error("unknown study '" + std::string(args.front()) + "' (valid: technote)");
+        throw usage_error("unknown study '" + std::string(args.front()) + "' (valid: technote, environment)");
     const parsed_options options = parse_options(args.subspan(1), study_options);
     if (options.help_requested()) {
         const std::string_view help[] = {"--help"};

@@ -16,5 +16,6 @@ int run_isas(arguments args);
 int run_models(arguments args);
 int run_scenario(arguments args);
 int run_study(arguments args);
+int run_study_environment(arguments args);  // `swarmprop study environment`
 
 }  // namespace swarmprop::cli
