@@ -30,6 +30,7 @@ std::string csv_number(double x) {
 
 std::string metres(double x) {
     if (std::isnan(x)) return "-";
+    if (x == 0.0) return "0";
     char text[32];
     if (x >= 1e4) std::snprintf(text, sizeof text, "%.1f km", x / 1000.0);
     else if (x >= 10.0) std::snprintf(text, sizeof text, "%.0f m", x);
