@@ -10,7 +10,7 @@
 // exact powers of two picked by the bits of |k| (no bit manipulation: the same
 // on every path). Accurate to about 1 ulp; x below -708 gives 0 (the
 // densities there are far below anything a drag force resolves), x above 709
-// gives +inf, NaN stays NaN.
+// gives exp(709) (the layers' exponents stay far below), NaN stays NaN.
 #pragma once
 
 #include <limits>

@@ -145,6 +145,18 @@ struct propagator::impl {
     std::unique_ptr<detail::atmosphere_layers> atmosphere;
     std::unique_ptr<detail::body_ephemeris> sun_ephemeris;
 
+    // The third bodies, with the Sun among them when the run reads its
+    // position anyway (radiation pressure on some lane, Harris-Priester's
+    // bulge): for the ephemeris span check.
+    force_model forces_with_sun_if_used(const swarm_state& state) const {
+        force_model f = options.forces;
+        bool sun = options.environment.atmosphere == atmosphere_model::harris_priester;
+        if (!sun && state.has_area_mass_arrays())
+            for (const double c : state.values(area_mass_component::cr_area_mass)) sun = sun || c > 0.0;
+        f.sun = f.sun || sun;
+        return f;
+    }
+
     // Runs steps k = 0 .. count-1 of a grid: step k starts at t_of(k) and lasts h_of(k).
     template <class TimeOf, class StepOf>
     propagation_summary run(swarm_state& state, std::size_t count, TimeOf t_of, StepOf h_of) const;
@@ -388,7 +400,7 @@ propagation_summary propagator::step(swarm_state& state, double t, double h) con
     if (!std::isfinite(t)) throw input_error("step: time t = " + number_text(t) + " is not finite");
     if (!std::isfinite(h) || h == 0.0)
         throw input_error("step: step h = " + number_text(h) + " must be finite and non-zero");
-    check_time_span(m_impl->options.forces, t, t + h, "step");
+    check_time_span(m_impl->forces_with_sun_if_used(state), t, t + h, "step");
     check_attitude_lanes(state, "step");
     return m_impl->run(state, 1, [t](std::size_t) { return t; }, [h](std::size_t) { return h; });
 }
@@ -434,7 +446,8 @@ propagation_summary propagator::propagate_steps(swarm_state& state, double t0, d
     const double t_end = t0 + duration;
     auto t_of = [=](std::size_t k) { return t0 + double(k) * step; };
     auto h_of = [=](std::size_t k) { return k + 1 == count ? t_end - t_of(k) : step; };
-    check_time_span(m_impl->options.forces, t_of(first), last == count ? t_end : t_of(last), "propagate");
+    check_time_span(m_impl->forces_with_sun_if_used(state), t_of(first), last == count ? t_end : t_of(last),
+                    "propagate");
     check_attitude_lanes(state, "propagate");
     return m_impl->run(state, last - first, [=](std::size_t k) { return t_of(first + k); },
                        [=](std::size_t k) { return h_of(first + k); });

@@ -396,6 +396,25 @@ TEST_CASE("elset input: a set SGP4 refuses is a per-object status; the others pr
                                    "error 6, decayed") &&
                               Contains("status sgp4_decayed"));
     CHECK_THAT(c.run.err, !Contains("note:"));
+
+    // Its trajectory: no data line in OEM (a comment instead of a segment;
+    // the others' segments named by their names), empty fields in CSV.
+    for (const std::string out : {"traj.oem", "traj.csv"}) {
+        std::vector<std::string> args = propagate_args("cat.tle", {"--epoch", "2000-06-29T00:00:00", "--output-step",
+                                                                    "300"});
+        args[4] = out;
+        const test::run_result t = test::run_cli(c.dir, args);
+        INFO(t.err);
+        REQUIRE(t.exit_code == 0);
+        const std::string text = test::file_bytes(c.dir / out);
+        CHECK_THAT(text, !Contains("nan"));
+        if (out == "traj.oem") {
+            CHECK_THAT(text, Contains("COMMENT object 99999: no state (status sgp4_decayed), no segment"));
+            CHECK_THAT(text, Contains("OBJECT_NAME = " + sets[0].name + "\n"));
+        } else {
+            CHECK_THAT(text, Contains("99999,0,,,,,,,sgp4_decayed"));
+        }
+    }
 }
 
 TEST_CASE("elset input: a resumed run writes the names and statuses of one never interrupted", "[elset_input]") {

@@ -110,7 +110,7 @@ TEST_CASE("cli: area-to-mass columns are carried; with --atmosphere off the orbi
     const run_result drag = run_cli(dir, args_with({"--atmosphere", "off"}, "drag.csv"));
     INFO("drag: " << drag.err);
     REQUIRE(drag.exit_code == 0);
-    CHECK_THAT(drag.out, Contains("atmosphere:      off") && Contains("decay altitude:  100000 m") &&
+    CHECK_THAT(drag.out, Contains("atmosphere:      off") && Contains("decay altitude:  none (no atmosphere)") &&
                              Contains("area-to-mass:    2 objects with drag, 0 with SRP"));
 
     const object_table a = read_objects_csv(dir / "plain.csv");

@@ -90,7 +90,9 @@ void print_summary(const propagate_request& request, const object_table& table, 
     summary_line("bodies", bodies_name(request.options.forces));
     summary_line("earth gravity", gravity_model_name(request.options.environment));
     summary_line("atmosphere", atmosphere_name(request.options.environment));
-    summary_line("decay altitude", format("%.17g", request.options.environment.decay_altitude) + " m");
+    summary_line("decay altitude", request.options.environment.atmosphere == atmosphere_model::off
+                                       ? std::string("none (no atmosphere)")
+                                       : format("%.17g", request.options.environment.decay_altitude) + " m");
     if (table.state.has_area_mass_arrays()) {
         std::size_t drag = 0, srp = 0;
         for (const double b : table.state.values(area_mass_component::cd_area_mass)) drag += b > 0.0;

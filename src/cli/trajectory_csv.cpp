@@ -55,7 +55,9 @@ public:
             detail::append_double(m_buffer, s.t);
             for (const auto& column : {s.x, s.y, s.z, s.vx, s.vy, s.vz}) {
                 m_buffer.push_back(',');
-                detail::append_double(m_buffer, column[i]);
+                // (Empty for a non-finite value, as the final-state CSV: an
+                // element set SGP4 refused has no state.)
+                if (std::isfinite(column[i])) detail::append_double(m_buffer, column[i]);
             }
             m_buffer.push_back(',');
             m_buffer.append(lane_status_name(state.status(i)));

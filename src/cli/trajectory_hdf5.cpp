@@ -196,7 +196,8 @@ private:
             H5Dcreate2(file, "status", H5T_STD_U8LE, status_space, H5P_DEFAULT, status_props, H5P_DEFAULT),
             H5Dclose, "/status");
         attribute_text(status, "codes",
-                       "0 ok, 1 nonfinite, 2 impact (the state is frozen at its last good step)");
+                       "0 ok, 1 nonfinite, 2 impact, 3 decayed (the state is frozen at its last good step), "
+                       "11..16 sgp4_* (10 + the SGP4 error code of an element set the model refused: no state)");
 
         std::vector<spool_record> records(co);
         std::vector<double> block(cs * co * 6);

@@ -148,13 +148,18 @@ public:
                         if (st != lane_status::ok && final_status[j] == lane_status::ok) final_status[j] = st;
                     }
             }
-            // Every lane is ok at the start (the reader takes no status), so
-            // no segment is empty; kept as a guard for library callers.
-            for (std::size_t& k : ok_samples) k = std::max<std::size_t>(k, 1);
             // Pass 2: the segments (the records are still loaded when one
             // part holds every sample).
             const bool loaded = part >= samples;
             for (std::size_t j = 0; j < nb; ++j) {
+                // An object without a state at the start (an element set SGP4
+                // refused) has no data line, and OEM has no empty segment:
+                // a comment in its place.
+                if (ok_samples[j] == 0) {
+                    m_text += "\nCOMMENT object " + m_meta.ids[o0 + j] + ": no state (status " +
+                              lane_status_name(final_status[j]) + "), no segment\n";
+                    continue;
+                }
                 write_segment_header(o0 + j, ok_samples[j], final_status[j]);
                 for (std::size_t s0 = 0; s0 < ok_samples[j]; s0 += part) {
                     if (!loaded) load(s0);
@@ -182,7 +187,9 @@ private:
     void write_segment_header(std::size_t object, std::size_t ok_samples, lane_status status) {
         const std::string& id = m_meta.ids[object];
         m_text += "\nMETA_START\n";
-        m_text += "OBJECT_NAME = " + id + "\n";
+        // (The element set's name where the input had one, else the id.)
+        const bool named = object < m_meta.names.size() && !m_meta.names[object].empty();
+        m_text += "OBJECT_NAME = " + (named ? m_meta.names[object] : id) + "\n";
         m_text += "OBJECT_ID = " + id + "\n";
         m_text += "CENTER_NAME = EARTH\n";
         m_text += std::string("REF_FRAME = ") + ref_frame(m_meta.frame) + "\n";

@@ -6,6 +6,8 @@
 
 #include "cli/cli_error.hpp"
 #include "cli/trajectory_writer.hpp"
+#include "swarmprop/atmosphere.hpp"
+#include "swarmprop/environment.hpp"
 #include "swarmprop/force_model.hpp"
 #include "swarmprop/frames.hpp"
 #include "swarmprop/methods.hpp"
@@ -30,7 +32,11 @@ sampled_run run_sampled(const propagator& engine, object_table& table, const pro
     meta.step = request.step;
     meta.output_step = tr.output_step;
     meta.duration = request.duration;
-    meta.force_model = bodies_name(request.options.forces);
+    // The whole force model, as the summary names it.
+    meta.force_model = bodies_name(request.options.forces) + "; earth gravity " +
+                       gravity_model_name(request.options.environment) + "; atmosphere " +
+                       atmosphere_name(request.options.environment);
+    meta.names = table.names;
     meta.samples = sample_count(steps_total, tr.steps_per_sample);
     const std::unique_ptr<trajectory_writer> writer = make_trajectory_writer(tr.format, request.output, meta);
 

@@ -23,6 +23,7 @@ namespace swarmprop::cli {
 // What a file says about the run besides the states.
 struct trajectory_metadata {
     std::span<const std::string> ids;
+    std::span<const std::string> names;  // the input's names (element sets), or empty
     std::string epoch_text;  // as the summary shows it
     double epoch_tt1 = 0.0, epoch_tt2 = 0.0;
     output_frame frame = output_frame::gcrs;
@@ -30,7 +31,7 @@ struct trajectory_metadata {
     double step = 0.0;         // s
     double output_step = 0.0;  // s
     double duration = 0.0;     // s
-    std::string force_model;   // e.g. "earth,moon,sun"
+    std::string force_model;   // e.g. "earth,moon,sun; earth gravity point mass; atmosphere off"
     std::size_t samples = 0;   // how many sample() calls will come
 };
 
