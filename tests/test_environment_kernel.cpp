@@ -7,7 +7,12 @@
 // exp (lane_exp against libm's, ~1 ulp each), Harris-Priester's profiles as
 // exp(-(h - h_i)/H_i) against pow(rho_{i+1}/rho_i, u) (exponents up to ~10:
 // ~1e-15 relative), and the height taken about the pole instead of from ITRS
-// coordinates (rounding of metres). 1e-12 relative holds with margin.
+// coordinates. The density's relative error is the height's absolute error
+// over the scale height: a few ulps of |r| (~1e-9 m each at 6,400 km) over
+// H >= ~5 km near 100 km is up to ~1e-12, so 1e-12 against the reference.
+// SSE2 rounds every fused multiply-add twice (the norms in the height among
+// them): the same bound applies between it and the FMA ISAs, 1e-12 rather
+// than the ~1e-15 of the arithmetic alone (seen: 1.4e-13 at 103 km).
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -143,7 +148,7 @@ TEST_CASE("kernel drag equals the scalar reference under every atmosphere, every
         WARN(layers.name() << ": " << with_drag << " lanes with drag, worst relative difference " << worst);
         CHECK(with_drag > lanes / 2);
         CHECK(worst <= 1e-12);
-        check_isas(st, b, 1e-13);
+        check_isas(st, b, 1e-12);
     }
 }
 
