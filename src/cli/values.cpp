@@ -15,9 +15,8 @@ std::string prefix(std::string_view option, std::string_view text) {
     return "--" + std::string(option) + " \"" + std::string(text) + "\": ";
 }
 
-}  // namespace
-
-double positive_number(std::string_view text, std::string_view option) {
+// A finite double, or a usage error naming the option and the text.
+double finite_number(std::string_view text, std::string_view option) {
     double value = 0.0;
     switch (detail::parse_double(text, value)) {
     case detail::number_status::ok:
@@ -28,21 +27,19 @@ double positive_number(std::string_view text, std::string_view option) {
         throw usage_error(prefix(option, text) + "is not a number");
     }
     if (!std::isfinite(value)) throw usage_error(prefix(option, text) + "must be finite");
+    return value;
+}
+
+}  // namespace
+
+double positive_number(std::string_view text, std::string_view option) {
+    const double value = finite_number(text, option);
     if (!(value > 0.0)) throw usage_error(prefix(option, text) + "must be greater than 0");
     return value;
 }
 
 double non_negative_number(std::string_view text, std::string_view option) {
-    double value = 0.0;
-    switch (detail::parse_double(text, value)) {
-    case detail::number_status::ok:
-        break;
-    case detail::number_status::out_of_range:
-        throw usage_error(prefix(option, text) + "is out of the range of a double");
-    case detail::number_status::not_a_number:
-        throw usage_error(prefix(option, text) + "is not a number");
-    }
-    if (!std::isfinite(value)) throw usage_error(prefix(option, text) + "must be finite");
+    const double value = finite_number(text, option);
     if (!(value >= 0.0)) throw usage_error(prefix(option, text) + "must not be negative");
     return value;
 }
