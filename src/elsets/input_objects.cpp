@@ -17,7 +17,8 @@
 #include "elsets/teme.hpp"
 #include "elsets/tle.hpp"
 #include "io/csv_records.hpp"
-#include "io/read_text_file.hpp"
+#include "io/read_objects_blocks.hpp"
+#include "io/text_blocks.hpp"
 #include "swarmprop/element_sets.hpp"
 #include "swarmprop/errors.hpp"
 
@@ -209,8 +210,55 @@ input_objects parse_input_objects(std::string_view text, std::string_view source
     return from_element_sets(std::move(read.elsets), source, format, options);
 }
 
+namespace {
+
+// A line that is not blank as detect_input_format sees it: a byte other than
+// blanks and CR.
+bool has_text(std::string_view line) { return line.find_first_not_of(" \t\r") != std::string_view::npos; }
+
+// The start of a file, enough for detect_input_format to judge it as it
+// would the whole text: at least the 4 KiB check_text_file samples and the
+// first three lines that are not blank, complete (or the whole file).
+std::string text_prefix(detail::text_file_blocks& file) {
+    std::string text;
+    std::size_t lines = 0, scanned = 0;
+    while (file.read_block(text)) {
+        for (std::size_t end; lines < 3 && (end = text.find('\n', scanned)) != std::string::npos; scanned = end + 1) {
+            lines += has_text(std::string_view(text).substr(scanned, end - scanned)) ? 1 : 0;
+        }
+        if (lines >= 3 && text.size() > 4096 + 4) break;
+    }
+    return text;
+}
+
+}  // namespace
+
 input_objects read_input_objects(const std::filesystem::path& path, const input_options& options) {
-    return parse_input_objects(detail::read_text_file(path), path.string(), options);
+    // The format is judged from the file's start. Our CSV is then read on
+    // from there in blocks, never whole (memory: the state, not the text);
+    // a regular file is counted first so that the state is allocated once.
+    // Element sets are read whole.
+    const std::string source = path.string();
+    detail::text_file_blocks file(path);
+    std::string text = text_prefix(file);
+    const input_format format = options.format ? *options.format : detect_input_format(text, source);
+    if (format == input_format::objects_csv) {
+        std::error_code ec;
+        const std::size_t expected =
+            std::filesystem::is_regular_file(path, ec) ? detail::count_csv_records(path) : 0;
+        input_objects result;
+        result.objects = detail::parse_objects_csv_lines(detail::line_source(std::move(file), std::move(text)),
+                                                         source, expected);
+        return result;
+    }
+    std::error_code size_ec;
+    const auto size = std::filesystem::file_size(path, size_ec);
+    if (!size_ec) text.reserve(std::size_t(size) + detail::default_text_block_bytes);
+    while (file.read_block(text)) {
+    }
+    input_options settings = options;
+    settings.format = format;
+    return parse_input_objects(text, source, settings);
 }
 
 }  // namespace swarmprop

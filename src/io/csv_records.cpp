@@ -1,5 +1,7 @@
 #include "io/csv_records.hpp"
 
+#include <utility>
+
 #include "io/strict_number.hpp"
 #include "swarmprop/errors.hpp"
 
@@ -83,19 +85,27 @@ void check_text_file(std::string_view text, const std::string& source, std::stri
 }
 
 csv_record_reader::csv_record_reader(std::string_view text, std::string_view source_name)
-    : m_text(text), m_source(source_name) {
+    : m_lines(text), m_source(source_name) {
+    start();
+}
+
+csv_record_reader::csv_record_reader(line_source lines, std::string_view source_name)
+    : m_lines(std::move(lines)), m_source(source_name) {
+    start();
+}
+
+void csv_record_reader::start() {
     // Spreadsheet programs put a BOM in front of "CSV UTF-8" exports; left in,
     // it would become part of the first column's name.
-    if (m_text.starts_with(utf8_bom)) m_text.remove_prefix(utf8_bom.size());
-    check_text_file(m_text, m_source);
+    if (m_lines.peek(utf8_bom.size()).starts_with(utf8_bom)) m_lines.skip(utf8_bom.size());
+    // check_text_file judges the first 4 KiB (and one character more, to see
+    // whether the last is whole).
+    check_text_file(m_lines.peek(4096 + 4), m_source);
 }
 
 bool csv_record_reader::next(csv_record& record) {
-    while (m_pos < m_text.size()) {
-        const std::size_t end = m_text.find('\n', m_pos);
-        const std::size_t stop = end == std::string_view::npos ? m_text.size() : end;
-        std::string_view line = m_text.substr(m_pos, stop - m_pos);
-        m_pos = end == std::string_view::npos ? m_text.size() : end + 1;
+    std::string_view line;
+    while (m_lines.next(line)) {
         ++m_line;
         if (line.ends_with('\r')) line.remove_suffix(1);
         // A carriage return left inside a line is almost always a file with

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "io/text_blocks.hpp"
+
 namespace swarmprop::detail {
 
 // Throws input_error naming `source` for text that is plainly not a text
@@ -31,6 +33,9 @@ public:
     // tenth of the first 4 KiB NUL, other control bytes or not UTF-8) or is
     // UTF-16.
     csv_record_reader(std::string_view text, std::string_view source_name);
+    // The same for lines read block by block (a file: memory one block and a
+    // line, whatever the file's size).
+    csv_record_reader(line_source lines, std::string_view source_name);
 
     // Fills `record` with the next record that is not a blank line; false at
     // the end of the text. Throws input_error for a malformed quoted field or
@@ -38,11 +43,11 @@ public:
     bool next(csv_record& record);
 
 private:
+    void start();
     void split_line(std::string_view line, csv_record& record) const;
 
-    std::string_view m_text;
+    line_source m_lines;
     std::string m_source;
-    std::size_t m_pos = 0;
     std::size_t m_line = 0;  // lines consumed so far
 };
 
